@@ -18,6 +18,7 @@ static const char *const viscosities[] = { "central", "vector", NULL };
 static const char *const norms[] = { "M0", "N0", NULL };
 static const char *const solvers[] = { "cr", "cg", NULL };
 static const char *const preconds[] = { "woodbury", "block_jacobi", "none", NULL };
+static const char *const hessians[] = { "analytic", "fd", NULL };
 
 #define POS 1   /* lower bound is strict: value > lo */
 #define OFF(f) offsetof(struct case_params, f)
@@ -68,6 +69,12 @@ static const struct key keys[] = {
 	{ "max_iterations", K_INT, OFF(max_iterations), 1, 1, 1e7, 0, NULL, 0, "iteration limit of the implicit solve" },
 	{ "newton_max", K_INT, OFF(newton_max), 1, 1, 100, 0, NULL, 0, "full_implicit: Newton steps per time step at most" },
 	{ "newton_tol", K_DOUBLE, OFF(newton_tol), 1, 0, 1, POS, NULL, 0, "full_implicit: Newton relative tolerance" },
+	{ "newton_eta", K_DOUBLE, OFF(newton_eta), 1, 0, 1, 0, NULL, 0,
+	  "full_implicit: largest forcing term of the inexact Newton steps (Eisenstat-Walker); 0: every linear solve to 0.1 newton_tol" },
+	{ "hessian", K_ENUM, OFF(hessian), 1, 0, 0, 0, hessians, 0,
+	  "full_implicit: Hessian-vector products analytic (two linear pair sweeps) | fd (central differences of the force)" },
+	{ "skin", K_DOUBLE, OFF(skin), 1, 0, 10, 0, NULL, 0,
+	  "Verlet skin of the neighbour list [l0]: rebuilt when a particle has moved skin / 2 (0: every step)" },
 	/* physics */
 	{ "gravity", K_VEC, OFF(gravity), 2, -1e6, 1e6, 0, NULL, 0, "gravity vector gx gy [m/s^2]" },
 	/* geometry */
@@ -125,6 +132,12 @@ void case_defaults(struct case_params *c)
 	/* the first step from the lattice needs the most (R = 0.1: over 3); later ones 1-3 */
 	c->newton_max = 10;
 	c->newton_tol = 1e-6;
+	/* Measured on the R = 0.3 drop (integrator_full.c): Newton contracts the residual
+	   by only ~50 in its first step (the strain clip and the r_e cut-off make the
+	   force piecewise smooth), so solving that step's linear system to 1e-7 is wasted */
+	c->newton_eta = 0.1;
+	c->skin = 0.0;
+	c->hessian = HESSIAN_ANALYTIC;
 	c->output_every = 0.01;
 	/* Frozen flat surface (tests/test_surface.c): the outermost layer has rho_s =
 	   0.624 rho0, the second 0.896 rho0; 0.75 separates them. */

@@ -16,6 +16,7 @@ enum case_integrator { INTEG_SYMPLECTIC = 0, INTEG_IMPLICIT_STRAIN = 1, INTEG_FU
 enum case_viscosity { VISC_CENTRAL = 0, VISC_VECTOR = 1 };
 enum case_solver { LINSOLVE_CR = 0, LINSOLVE_CG = 1 };
 enum case_precond { PRECOND_WOODBURY = 0, PRECOND_BLOCK_JACOBI = 1, PRECOND_NONE = 2 };
+enum case_hessian { HESSIAN_ANALYTIC = 0, HESSIAN_FD = 1 };
 
 struct case_shapes {
 	int n;
@@ -50,8 +51,9 @@ struct case_params {
 	/* run and output */
 	double t_end, output_every, snapshot_every, surface_threshold;
 	/* the [choice] full-implicit Newton settings */
-	int newton_max;
-	double newton_tol;
+	int newton_max, hessian;
+	double skin;             /* Verlet skin of the neighbour list, units of l0 */
+	double newton_tol, newton_eta;
 	/* bookkeeping: which keys were given */
 	unsigned char given[128];
 };

@@ -25,47 +25,91 @@
 
 struct full {
 	struct sim *s;
-	double *X, *Y;           /* positions at which F_c and H are taken */
+	double *X, *Y;              /* positions at which F_c and H are taken */
 	double *xn, *yn, *un, *vn;
-	double *pk, *ps;            /* per-particle scratch of force_at */
-	double *fp, *fm, *tx, *ty;  /* force scratch for H v */
-	double h;
+	double *pk, *ps;            /* strain and surface pressures at (X, Y) */
+	double *hk, *hs;            /* their derivatives: d pk / d n, d ps / d rho_s (0 where clipped) */
+	double *dk, *ds;            /* scratch of the Hessian product: the pressures' changes */
+	/* The pairs of particle i inside r_es at (X, Y), at entries nl->start[i] ..
+	   nl->start[i] + cnt[i] - 1: j, e_ij, Ws', W', and (fluid i, after the pressures)
+	   g = T_ij / r_ij and d2 = cs (ps_i + ps_j) Ws'' + cp (pk_i + pk_j) W''. */
+	size_t *cnt;
+	int *cj;
+	double *ex, *ey, *s1, *k1, *g, *d2;
+	size_t npairs;
+	double *fp, *fm, *tx, *ty;  /* force scratch of the finite-difference H v */
 };
 
-/* F_c at positions (X, Y) over the current pair list (built with a skin, so that the
-   pairs inside the cut-offs do not change within the step). */
+/* d^2 Ws / dr^2 = (12 q^2 - 4) / r_es^2 for q = r / r_es < 1 */
+static inline double kernel_d2ws(double r, double res)
+{
+	if (r >= res)
+		return 0.0;
+	double q = r / res;
+	return (12.0 * q * q - 4.0) / (res * res);
+}
+
+/* The per-particle pressures of F_c and their derivatives, from n_i (w) and rho_s (ws). */
+static inline void pressures(const struct full *f, size_t i, double w, double ws)
+{
+	const struct sim *s = f->s;
+	double eps = (w - s->k.N0) / s->k.Cn, scale = s->k.rho0 / s->k.Ns0;
+	double p = s->c.a * (scale * ws - s->k.rho0);
+	int kclip = s->c.strain_clip && eps < 0.0, sclip = s->c.ps_clip && p > 0.0;
+	int many = strcmp(s->st->name, "manybody") == 0;
+	f->pk[i] = kclip ? 0.0 : s->c.kappa * eps;
+	f->hk[i] = kclip ? 0.0 : s->c.kappa / s->k.Cn;
+	f->ps[i] = many && !sclip ? p : 0.0;
+	f->hs[i] = many && !sclip ? s->c.a * scale : 0.0;
+}
+
+/* F_c at positions (X, Y) over the current pair list (a Verlet list that covers them):
+     F_i = sum_j T_ij e_ij,  T_ij = cs (ps_i + ps_j) Ws'_ij + cp (pk_i + pk_j) W'_ij,
+   cs = 1 / Ns0, cp = V / Cn (the surface force of Eq. (9) and the kappa pressure force).
+   The first sweep keeps the pairs inside r_es with their geometry, the second sums the
+   force from them and keeps what hessian_apply needs. */
 static void force_at(struct full *f, const double *X, const double *Y, double *fx, double *fy)
 {
 	struct sim *s = f->s;
 	const struct nlist *nl = &s->nl;
 	size_t n = s->P.n, nf = s->P.nf;
-	double re = s->k.re, res = s->k.res, rho0 = s->k.rho0, N0 = s->k.N0, Cn = s->k.Cn;
-	double self = s->k.ns0_self ? 1.0 : 0.0, scale = rho0 / s->k.Ns0, a = s->c.a, kappa = s->c.kappa;
-	int sclip = s->c.strain_clip, pclip = s->c.ps_clip, many = strcmp(s->st->name, "manybody") == 0;
+	double re = s->k.re, res = s->k.res, self = s->k.ns0_self ? 1.0 : 0.0;
 #pragma omp parallel for schedule(static)
 	for (size_t i = 0; i < n; i++) {
 		double w = 0.0, ws = self;
+		size_t at = nl->start[i];
 		for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {
 			int j = nl->j[e];
 			double dx = periodic_dx(&s->pb, X[j] - X[i]), dy = Y[j] - Y[i], r = sqrt(dx * dx + dy * dy);
+			if (r >= res && r >= re)
+				continue;
 			w += kernel_w(r, re);
 			ws += kernel_ws(r, res);
+			f->cj[at] = j;
+			f->ex[at] = dx / r;
+			f->ey[at] = dy / r;
+			f->s1[at] = kernel_dws(r, res);
+			f->k1[at] = kernel_dw(r, re);
+			/* d2 holds Ws'' and g holds W'' / r until the second sweep combines them */
+			f->d2[at] = kernel_d2ws(r, res);
+			f->g[at] = r;
+			at++;
 		}
-		double eps = (w - N0) / Cn, p = a * (scale * ws - rho0);
-		f->pk[i] = kappa * (sclip && eps < 0.0 ? 0.0 : eps);
-		f->ps[i] = many ? (pclip && p > 0.0 ? 0.0 : p) : 0.0;
+		f->cnt[i] = at - nl->start[i];
+		pressures(f, i, w, ws);
 	}
-	double cs = 1.0 / s->k.Ns0, cp = s->k.V / Cn;
+	double cs = 1.0 / s->k.Ns0, cp = s->k.V / s->k.Cn;
 #pragma omp parallel for schedule(static)
 	for (size_t i = 0; i < nf; i++) {
 		double ax = 0.0, ay = 0.0;
-		for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {
-			int j = nl->j[e];
-			double dx = periodic_dx(&s->pb, X[j] - X[i]), dy = Y[j] - Y[i], r = sqrt(dx * dx + dy * dy);
-			double c = cs * (f->ps[i] + f->ps[j]) * kernel_dws(r, res) +
-				   cp * (f->pk[i] + f->pk[j]) * kernel_dw(r, re);
-			ax += c * dx / r;
-			ay += c * dy / r;
+		for (size_t e = nl->start[i]; e < nl->start[i] + f->cnt[i]; e++) {
+			int j = f->cj[e];
+			double Ps = f->ps[i] + f->ps[j], Pk = f->pk[i] + f->pk[j], r = f->g[e];
+			double T = cs * Ps * f->s1[e] + cp * Pk * f->k1[e];
+			ax += T * f->ex[e];
+			ay += T * f->ey[e];
+			f->g[e] = T / r;
+			f->d2[e] = cs * Ps * f->d2[e] + (r < re ? 2.0 * cp * Pk : 0.0);
 		}
 		fx[i] = ax;
 		fy[i] = ay;
@@ -74,21 +118,69 @@ static void force_at(struct full *f, const double *X, const double *Y, double *f
 		fx[i] = fy[i] = 0.0;
 }
 
-/* y = J x = A_d x + (m/dt) x + dt H x, with H x by central differences of F_c. */
-static void jacobian_apply(void *ctx, const double *x, double *y)
+/* dF = dF_c/dx . v = -H v, exactly, from the pairs that force_at kept. With
+   d_ij = e_ij . (v_j - v_i) the change of r_ij:
+     d ps_k = hs_k sum_j Ws'_kj d_kj,   d pk_k = hk_k sum_j W'_kj d_kj     (sweep 1)
+     dF_i = sum_j [dT_ij e_ij + T_ij (v_j - v_i - d_ij e_ij) / r_ij],
+     dT_ij = cs (d ps_i + d ps_j) Ws'_ij + cp (d pk_i + d pk_j) W'_ij + d2_ij d_ij  (sweep 2).
+   Two linear sweeps over the pairs, no square roots: the finite-difference product
+   it replaces costs two force evaluations. */
+static void hessian_apply(struct full *f, const double *v, double *dfx, double *dfy)
 {
-	struct full *f = ctx;
 	struct sim *s = f->s;
+	const struct nlist *nl = &s->nl;
 	size_t n = s->P.n, nf = s->P.nf;
-	ops_apply(s, x, y);
+	const double *vx = v, *vy = v + n;
+#pragma omp parallel for schedule(static)
+	for (size_t k = 0; k < n; k++) {
+		double a = 0.0, b = 0.0;
+		for (size_t e = nl->start[k]; e < nl->start[k] + f->cnt[k]; e++) {
+			int j = f->cj[e];
+			double d = f->ex[e] * (vx[j] - vx[k]) + f->ey[e] * (vy[j] - vy[k]);
+			a += f->s1[e] * d;
+			b += f->k1[e] * d;
+		}
+		f->ds[k] = f->hs[k] * a;
+		f->dk[k] = f->hk[k] * b;
+	}
+	double cs = 1.0 / s->k.Ns0, cp = s->k.V / s->k.Cn;
+#pragma omp parallel for schedule(static)
+	for (size_t i = 0; i < nf; i++) {
+		double ax = 0.0, ay = 0.0;
+		for (size_t e = nl->start[i]; e < nl->start[i] + f->cnt[i]; e++) {
+			int j = f->cj[e];
+			double ux = vx[j] - vx[i], uy = vy[j] - vy[i];
+			double ex = f->ex[e], ey = f->ey[e], d = ex * ux + ey * uy;
+			double dT = cs * (f->ds[i] + f->ds[j]) * f->s1[e] + cp * (f->dk[i] + f->dk[j]) * f->k1[e] +
+				    f->d2[e] * d;
+			double g = f->g[e];
+			ax += dT * ex + g * (ux - d * ex);
+			ay += dT * ey + g * (uy - d * ey);
+		}
+		dfx[i] = ax;
+		dfy[i] = ay;
+	}
+	for (size_t i = nf; i < n; i++)
+		dfx[i] = dfy[i] = 0.0;
+}
+
+/* dF by central differences of F_c (hessian = fd): the check on hessian_apply. */
+static void hessian_fd(struct full *f, const double *x, double *dfx, double *dfy)
+{
+	struct sim *s = f->s;
+	size_t n = s->P.n;
 	double vmax = 0.0;
-	for (size_t i = 0; i < nf; i++)
+	for (size_t i = 0; i < s->P.nf; i++)
 		vmax = fmax(vmax, fmax(fabs(x[i]), fabs(x[n + i])));
-	if (vmax == 0.0)
+	if (vmax == 0.0) {
+		memset(dfx, 0, n * sizeof *dfx);
+		memset(dfy, 0, n * sizeof *dfy);
 		return;
+	}
 	/* displacement h |x| = 1e-6 l0: truncation O(h^2) and round-off eps |F| / h both
 	   stay near 1e-9 of the product */
-	double h = 1e-6 * s->k.l0 / vmax, dt = s->c.dt;
+	double h = 1e-6 * s->k.l0 / vmax;
+	/* force_at overwrites the kept pairs; the analytic product is not used meanwhile */
 	for (size_t i = 0; i < n; i++) {
 		f->tx[i] = f->X[i] + h * x[i];
 		f->ty[i] = f->Y[i] + h * x[n + i];
@@ -99,9 +191,30 @@ static void jacobian_apply(void *ctx, const double *x, double *y)
 		f->ty[i] = f->Y[i] - h * x[n + i];
 	}
 	force_at(f, f->tx, f->ty, f->fm, f->fm + n);
+	for (size_t i = 0; i < n; i++) {
+		dfx[i] = (f->fp[i] - f->fm[i]) / (2.0 * h);
+		dfy[i] = (f->fp[n + i] - f->fm[n + i]) / (2.0 * h);
+	}
+}
+
+/* y = J x = A_d x + (m/dt) x + dt H x = A_d x + (m/dt) x - dt dF(x). */
+static void jacobian_apply(void *ctx, const double *x, double *y)
+{
+	struct full *f = ctx;
+	struct sim *s = f->s;
+	size_t n = s->P.n, nf = s->P.nf;
+	double dt = s->c.dt, *dfx = f->tx, *dfy = f->ty;
+	ops_apply(s, x, y);
+	if (s->c.hessian == HESSIAN_FD) {
+		hessian_fd(f, x, f->fm, f->fm + n);
+		dfx = f->fm;
+		dfy = f->fm + n;
+	} else {
+		hessian_apply(f, x, dfx, dfy);
+	}
 	for (size_t i = 0; i < nf; i++) {
-		y[i] -= dt * (f->fp[i] - f->fm[i]) / (2.0 * h);
-		y[n + i] -= dt * (f->fp[n + i] - f->fm[n + i]) / (2.0 * h);
+		y[i] -= dt * dfx[i];
+		y[n + i] -= dt * dfy[i];
 	}
 }
 
@@ -115,22 +228,40 @@ static void full_jacobi(void *ctx, const double *r, double *z)
 	ops_block_jacobi(((struct full *)ctx)->s, r, z);
 }
 
-static int full_alloc(struct full *f, size_t n)
+/* (Re)size the per-pair arrays for a list of npairs entries. */
+static int full_pairs_alloc(struct full *f, size_t npairs)
+{
+	double **b[] = { &f->ex, &f->ey, &f->s1, &f->k1, &f->g, &f->d2 };
+	for (size_t k = 0; k < sizeof b / sizeof b[0]; k++) {
+		free(*b[k]);
+		if (!(*b[k] = malloc((npairs ? npairs : 1) * sizeof(double))))
+			return 0;
+	}
+	free(f->cj);
+	f->npairs = npairs;
+	return (f->cj = malloc((npairs ? npairs : 1) * sizeof *f->cj)) != NULL;
+}
+
+static int full_alloc(struct full *f, size_t n, size_t npairs)
 {
 	double **a[] = { &f->X, &f->Y, &f->xn, &f->yn, &f->un, &f->vn, &f->pk, &f->ps,
-			 &f->tx, &f->ty };
+			 &f->hk, &f->hs, &f->dk, &f->ds, &f->tx, &f->ty };
 	for (size_t k = 0; k < sizeof a / sizeof a[0]; k++)
 		if (!(*a[k] = calloc(n, sizeof(double))))
 			return 0;
-	return (f->fp = calloc(2 * n, sizeof(double))) && (f->fm = calloc(2 * n, sizeof(double)));
+	return full_pairs_alloc(f, npairs) && (f->fp = calloc(2 * n, sizeof(double))) &&
+	       (f->fm = calloc(2 * n, sizeof(double))) && (f->cnt = calloc(n, sizeof *f->cnt));
 }
 
 static void full_free(struct full *f)
 {
-	double *a[] = { f->X, f->Y, f->xn, f->yn, f->un, f->vn, f->pk, f->ps, f->tx, f->ty,
+	double *a[] = { f->X, f->Y, f->xn, f->yn, f->un, f->vn, f->pk, f->ps, f->hk, f->hs,
+			f->dk, f->ds, f->tx, f->ty, f->ex, f->ey, f->s1, f->k1, f->g, f->d2,
 			f->fp, f->fm };
 	for (size_t k = 0; k < sizeof a / sizeof a[0]; k++)
 		free(a[k]);
+	free(f->cj);
+	free(f->cnt);
 }
 
 int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
@@ -140,29 +271,42 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	double dt = s->c.dt, m = s->k.m, alpha = m / dt;
 	double t0 = omp_get_wtime();
 	struct full f = { .s = s };
-	if (!full_alloc(&f, n)) {
-		full_free(&f);
+	double *x0 = malloc(4 * n * sizeof *x0);
+	if (!x0)
 		return mpf_fail(err, MPF_ENOMEM, "full_implicit: out of memory");
-	}
-	memcpy(f.xn, P->x, n * sizeof *f.xn);
-	memcpy(f.yn, P->y, n * sizeof *f.yn);
-	memcpy(f.un, P->u, n * sizeof *f.un);
-	memcpy(f.vn, P->v, n * sizeof *f.vn);
-	/* predicted positions: the dissipative operator and the pair list (with a skin of
-	   0.5 l0, more than a step moves) are taken there */
+	memcpy(x0, P->x, n * sizeof *x0);
+	memcpy(x0 + n, P->y, n * sizeof *x0);
+	memcpy(x0 + 2 * n, P->u, n * sizeof *x0);
+	memcpy(x0 + 3 * n, P->v, n * sizeof *x0);
+	/* predicted positions: the dissipative operator is taken there. The pair list is a
+	   Verlet list with a skin of at least 0.5 l0 (sim_init), checked again at every Newton
+	   iterate, so that no pair can come within the cut-offs unseen. */
 	int st = sim_move(s, err);
-	if (!st)
-		st = nlist_build(&s->nl, P, fmax(s->k.re, s->k.res) + 0.5 * s->k.l0, &s->pb, err);
+	double skin = s->skin;
+	if (!st) {
+		double ts = omp_get_wtime();
+		st = nlist_refresh(&s->nl, P, fmax(s->k.re, s->k.res), skin, 0.0, &s->pb, err);
+		s->tm.search += omp_get_wtime() - ts;
+	}
+	if (!st && !full_alloc(&f, n, s->nl.start[n]))
+		st = mpf_fail(err, MPF_ENOMEM, "full_implicit: out of memory");
 	if (st) {
+		free(x0);
 		full_free(&f);
 		return st;
 	}
+	memcpy(f.xn, x0, n * sizeof *f.xn);
+	memcpy(f.yn, x0 + n, n * sizeof *f.yn);
+	memcpy(f.un, x0 + 2 * n, n * sizeof *f.un);
+	memcpy(f.vn, x0 + 3 * n, n * sizeof *f.vn);
+	free(x0);
 	ops_pairs(s);
 	ops_density(s);
 	for (size_t k = 0; k < n; k++) {
 		int active = !s->c.strain_clip || P->eps[k] > 0.0;
 		s->lam[k] = s->c.lambda + (active ? s->c.kappa * dt : 0.0);
 	}
+	double ta = omp_get_wtime(), tforce = 0.0;
 	struct linop J = { 2 * n, jacobian_apply, NULL, &f };
 	if (s->c.preconditioner == PRECOND_WOODBURY) {
 		if ((st = woodbury_setup(s, err))) {
@@ -190,14 +334,32 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		U[i] = i < nf ? f.un[i] : 0.0;
 		U[n + i] = i < nf ? f.vn[i] : 0.0;
 	}
-	double bnorm = 0.0, rnorm = INFINITY;
+	double bnorm = 0.0, rnorm = INFINITY, rprev = INFINITY, eta = 0.0;
 	int it, lin_total = 0;
 	for (it = 0; it <= s->c.newton_max; it++) {
 		for (size_t i = 0; i < n; i++) {
 			f.X[i] = i < nf ? f.xn[i] + dt * U[i] : f.xn[i];
 			f.Y[i] = i < nf ? f.yn[i] + dt * U[n + i] : f.yn[i];
 		}
+		/* the Verlet list must cover the Newton positions too; if they strayed more than
+		   skin / 2 from where it was built (a strong first step), build it there */
+		struct particles at = *P;
+		at.x = f.X;
+		at.y = f.Y;
+		long nb = s->nl.builds;
+		double ts = omp_get_wtime();
+		st = nlist_refresh(&s->nl, &at, fmax(s->k.re, s->k.res), skin, 0.0, &s->pb, err);
+		s->tm.search += omp_get_wtime() - ts;
+		if (!st && s->nl.builds != nb && !full_pairs_alloc(&f, s->nl.start[n]))
+			st = mpf_fail(err, MPF_ENOMEM, "full_implicit: out of memory");
+		if (st) {
+			free(U);
+			full_free(&f);
+			return st;
+		}
+		double tf = omp_get_wtime();
 		force_at(&f, f.X, f.Y, Fx, Fy);
+		tforce += omp_get_wtime() - tf;
 		/* fp is reused by jacobian_apply: keep the residual in R first */
 		ops_apply(s, U, R);
 		double r2 = 0.0, b2 = 0.0;
@@ -217,8 +379,25 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 			break;
 		memset(du, 0, 2 * n * sizeof *du);
 		struct linsolve_result lr;
-		/* an inexact Newton step: the Hessian products are good to ~1e-9 */
-		st = s->ls->solve(&J, R, du, fmax(1e-9, 0.1 * s->c.newton_tol), s->c.max_iterations, s->work, &lr);
+		/* Inexact Newton: the linear residual relative to |R| is the forcing term eta.
+		   Eisenstat and Walker's choice 2 (SIAM J. Sci. Comput. 17, 1996):
+		   eta_k = 0.9 (|R_k| / |R_k-1|)^2, safeguarded by 0.9 eta_k-1^2 when that
+		   exceeds 0.1, at most newton_eta, and at least what the stopping test needs
+		   (0.5 newton_tol |b| / |R_k|: no oversolving of the last step). newton_eta = 0
+		   solves every step to 0.1 newton_tol. The finite-difference products are good
+		   to ~1e-9 only. */
+		double tol = fmax(1e-9, 0.1 * s->c.newton_tol);
+		if (s->c.newton_eta > 0.0) {
+			double e = it == 0 ? s->c.newton_eta : 0.9 * (rnorm / rprev) * (rnorm / rprev);
+			if (it > 0 && 0.9 * eta * eta > 0.1)
+				e = fmax(e, 0.9 * eta * eta);
+			eta = fmin(e, s->c.newton_eta);
+			tol = fmax(eta, 0.5 * s->c.newton_tol / rnorm);
+			if (s->c.hessian == HESSIAN_FD)
+				tol = fmax(tol, 1e-9);
+		}
+		rprev = rnorm;
+		st = s->ls->solve(&J, R, du, tol, s->c.max_iterations, s->work, &lr);
 		lin_total += lr.iterations;
 		if (st && lr.residual > 1e-3) {
 			free(U);
@@ -267,7 +446,31 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	s->t += dt;
 	s->step++;
 	double t3 = omp_get_wtime();
-	s->tm.neighbour += (t1 - t0) + (t3 - t2);
-	s->tm.solve += t2 - t1;
+	(void)t1;
+	s->tm.neighbour += (ta - t0) + (t3 - t2);
+	s->tm.forces += tforce;
+	s->tm.solve += t2 - ta - tforce;
+	return MPF_OK;
+}
+
+int integrator_full_hessian(struct sim *s, const double *v, double *hv, int fd, struct mpf_error *err)
+{
+	size_t n = s->P.n;
+	struct full f = { .s = s };
+	int st = nlist_refresh(&s->nl, &s->P, fmax(s->k.re, s->k.res), s->skin, 0.0, &s->pb, err);
+	if (st)
+		return st;
+	if (!full_alloc(&f, n, s->nl.start[n])) {
+		full_free(&f);
+		return mpf_fail(err, MPF_ENOMEM, "full_implicit: out of memory");
+	}
+	memcpy(f.X, s->P.x, n * sizeof *f.X);
+	memcpy(f.Y, s->P.y, n * sizeof *f.Y);
+	force_at(&f, f.X, f.Y, f.fp, f.fp + n);
+	if (fd)
+		hessian_fd(&f, v, hv, hv + n);
+	else
+		hessian_apply(&f, v, hv, hv + n);
+	full_free(&f);
 	return MPF_OK;
 }

@@ -95,6 +95,18 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 	fprintf(f, "  \"time_share\": {\"neighbour\": %.4f, \"forces\": %.4f, \"solve\": %.4f},\n",
 		tot > 0 ? s->tm.neighbour / tot : 0, tot > 0 ? s->tm.forces / tot : 0,
 		tot > 0 ? s->tm.solve / tot : 0);
+	{
+		/* milliseconds per step of each part (struct timing) */
+		double k = s->step ? 1e3 / s->step : 0.0, pre = s->tm.assembly + s->tm.analysis +
+			   s->tm.factorisation + s->tm.triangular;
+		fprintf(f, "  \"ms_per_step\": {\"total\": %.4g, \"neighbour_search\": %.4g, \"fields\": %.4g, "
+			"\"forces\": %.4g, \"assembly\": %.4g, \"analysis\": %.4g, \"factorisation\": %.4g, "
+			"\"triangular_solves\": %.4g, \"krylov\": %.4g},\n",
+			k * tot, k * s->tm.search, k * (s->tm.neighbour - s->tm.search), k * s->tm.forces,
+			k * s->tm.assembly, k * s->tm.analysis, k * s->tm.factorisation, k * s->tm.triangular,
+			k * (s->tm.solve - pre));
+		fprintf(f, "  \"neighbour_builds\": %ld,\n", s->nl.builds);
+	}
 	fprintf(f, "  \"preconditioner_factorisations\": %ld,\n", woodbury_factorisations(s->pc));
 	fprintf(f, "  \"N0\": %.12g,\n  \"M0\": %.12g,\n  \"Ns0\": %.12g,\n  \"Cn\": %.12g,\n"
 		"  \"kappa\": %.12g,\n  \"lambda\": %.12g,\n  \"rho0\": %.12g,\n  \"dt_limit_surface\": %.6g,\n",

@@ -20,6 +20,8 @@ void nlist_free(struct nlist *nl)
 	free(nl->cell_idx);
 	free(nl->pcell);
 	free(nl->count);
+	free(nl->xref);
+	free(nl->yref);
 	nlist_init(nl);
 }
 
@@ -182,6 +184,7 @@ int nlist_build(struct nlist *nl, const struct particles *P, double rc,
 	nl->ncy = g.ncy;
 	nl->rc = rc;
 	nl->n = n;
+	nl->skin = -1.0;  /* not a Verlet list until nlist_refresh says so */
 
 	/* stable counting sort of particles into cells */
 	memset(nl->cell_start, 0, (ncell + 1) * sizeof(size_t));
@@ -209,6 +212,53 @@ int nlist_build(struct nlist *nl, const struct particles *P, double rc,
 #pragma omp parallel for schedule(static)
 	for (size_t i = 0; i < n; i++)
 		visit(nl, &g, P, rc2, pb, i, 1, nl->start[i]);
+	return MPF_OK;
+}
+
+int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin, double slack,
+		  const struct periodic *pb, struct mpf_error *err)
+{
+	size_t n = P->n;
+	int rebuild = !nl->start || nl->n != n || nl->nref != n || nl->skin != skin ||
+		      nl->rc != rc + skin || skin <= 0.0;
+	if (!rebuild) {
+		/* the largest displacement since the build, squared */
+		double lim = 0.5 * skin - slack, d2 = 0.0;
+		for (size_t i = 0; i < n; i++) {
+			double dx = periodic_dx(pb, P->x[i] - nl->xref[i]), dy = P->y[i] - nl->yref[i];
+			d2 = fmax(d2, dx * dx + dy * dy);
+		}
+		rebuild = lim <= 0.0 || d2 > lim * lim;
+	}
+	if (rebuild) {
+		int st = nlist_build(nl, P, rc + (skin > 0.0 ? skin : 0.0), pb, err);
+		if (st)
+			return st;
+		if (nl->nref != n) {
+			free(nl->xref);
+			free(nl->yref);
+			nl->xref = malloc(n * sizeof *nl->xref);
+			nl->yref = malloc(n * sizeof *nl->yref);
+			nl->nref = nl->xref && nl->yref ? n : 0;
+			if (!nl->nref)
+				return mpf_fail(err, MPF_ENOMEM, "neighbour search: out of memory");
+		}
+		memcpy(nl->xref, P->x, n * sizeof *nl->xref);
+		memcpy(nl->yref, P->y, n * sizeof *nl->yref);
+		nl->skin = skin;
+		nl->builds++;
+		return MPF_OK;
+	}
+#pragma omp parallel for schedule(static)
+	for (size_t i = 0; i < n; i++)
+		for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {
+			int j = nl->j[e];
+			double dx = periodic_dx(pb, P->x[j] - P->x[i]), dy = P->y[j] - P->y[i];
+			nl->dx[e] = dx;
+			nl->dy[e] = dy;
+			nl->r[e] = sqrt(dx * dx + dy * dy);
+		}
+	nl->refreshes++;
 	return MPF_OK;
 }
 

@@ -28,6 +28,11 @@ struct nlist {
 	int *cell_idx;       /* particles sorted by cell */
 	int *pcell;          /* cell of each particle */
 	size_t *count;       /* scratch: entries per particle */
+	/* Verlet skin (nlist_refresh): positions at the last build, and how many builds */
+	double *xref, *yref;
+	size_t nref;
+	double skin;
+	long builds, refreshes;
 };
 
 void nlist_init(struct nlist *nl);
@@ -36,6 +41,14 @@ void nlist_free(struct nlist *nl);
 /* All pairs i != j with r_ij < rc, through a cell list. */
 int nlist_build(struct nlist *nl, const struct particles *P, double rc,
 		const struct periodic *pb, struct mpf_error *err);
+
+/* A Verlet list: all pairs with r_ij < rc + skin, rebuilt only when some particle has
+   moved more than skin / 2 - slack since the last build (so that no pair can have come
+   within rc unseen, with room for a further move of slack); otherwise only the
+   separations are recomputed at the current positions. Entries then include pairs
+   with r >= rc: every user applies its own cut-off (the kernels vanish there). */
+int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin, double slack,
+		  const struct periodic *pb, struct mpf_error *err);
 
 /* The same list by brute force over all pairs, O(n^2): the reference for tests. */
 int nlist_build_brute(struct nlist *nl, const struct particles *P, double rc,

@@ -2,6 +2,7 @@
 
 #include <cholmod.h>
 #include <math.h>
+#include <omp.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -109,14 +110,21 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 	cholmod_common *cm = &w->cm;
 	cholmod_free_sparse(&w->C, cm);
 	cholmod_free_factor(&w->L, cm);
+	double t0 = omp_get_wtime();
 	w->C = assemble(s, cm);
 	if (!w->C)
 		return mpf_fail(err, MPF_ENOMEM, "preconditioner: cannot assemble C");
 	w->alpha = s->k.m / s->c.dt;
+	double t1 = omp_get_wtime();
 	w->L = cholmod_analyze(w->C, cm);
+	double t2 = omp_get_wtime();
 	double beta[2] = { w->alpha, 0.0 };
 	if (!w->L || !cholmod_factorize_p(w->C, beta, NULL, 0, w->L, cm) || cm->status != CHOLMOD_OK)
 		return mpf_fail(err, MPF_ENOCONV, "preconditioner: CHOLMOD factorisation failed (status %d)", cm->status);
+	double t3 = omp_get_wtime();
+	s->tm.assembly += t1 - t0;
+	s->tm.analysis += t2 - t1;
+	s->tm.factorisation += t3 - t2;
 	w->factors++;
 	if (w->n != n || w->nf != nf || !w->rr) {
 		cholmod_free_dense(&w->rr, cm);
@@ -143,7 +151,9 @@ void woodbury_apply(void *sim, const double *r, double *z)
 	memcpy(rr, r, nf * sizeof *rr);
 	memcpy(rr + nf, r + n, nf * sizeof *rr);
 	cholmod_sdmult(w->C, 0, one, zero, w->rr, w->y, cm);
+	double t0 = omp_get_wtime();
 	cholmod_solve2(CHOLMOD_A, w->L, w->y, NULL, &w->w, NULL, &w->Ywork, &w->Ework, cm);
+	s->tm.triangular += omp_get_wtime() - t0;
 	cholmod_sdmult(w->C, 1, one, zero, w->w, w->t, cm);
 	const double *t = w->t->x;
 	double ia = 1.0 / w->alpha;

@@ -1,6 +1,7 @@
 #include "sim.h"
 
 #include <math.h>
+#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,6 +93,9 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 	if (!s->integ)
 		return mpf_fail(err, MPF_EINPUT, "key 'integrator': unknown integrator");
 	s->ls = c->linear_solver == LINSOLVE_CG ? &linsolve_cg : &linsolve_cr;
+	/* the full-implicit step keeps one pair list through its Newton iterations and needs
+	   a skin for that (integrator_full.c); one skin for both of its lists */
+	s->skin = (c->integrator == INTEG_FULL_IMPLICIT ? fmax(c->skin, 0.5) : c->skin) * c->l0;
 	if (particles_alloc(&s->P, 1024))
 		return mpf_fail(err, MPF_ENOMEM, "out of memory");
 	int st = scene_build(&s->P, c, err);
@@ -138,8 +142,9 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 
 int sim_refresh(struct sim *s, struct mpf_error *err)
 {
-	double rc = fmax(s->k.re, s->k.res);
-	int st = nlist_build(&s->nl, &s->P, rc, &s->pb, err);
+	double rc = fmax(s->k.re, s->k.res), t0 = omp_get_wtime();
+	int st = nlist_refresh(&s->nl, &s->P, rc, s->skin, 0.0, &s->pb, err);
+	s->tm.search += omp_get_wtime() - t0;
 	if (st)
 		return st;
 	ops_pairs(s);

@@ -41,6 +41,9 @@ struct integrator {
 
 const struct integrator *integrator_get(int which);
 int integrator_full_implicit_step(struct sim *s, struct mpf_error *err);
+/* dF_c/dx . v at the current positions (F_c: surface plus strain force), analytic or
+   (fd != 0) by central differences: the full-implicit step's Hessian product, for tests. */
+int integrator_full_hessian(struct sim *s, const double *v, double *hv, int fd, struct mpf_error *err);
 
 /* Pressure-kernel pairs (r < r_e) with the coefficients the operators need:
    c_ij = W'(r_ij) e_ij / Cn, e_ij, and q_ij = -W'(r_ij) / (r_ij Cn). */
@@ -51,8 +54,13 @@ struct pairs {
 	double *cx, *cy, *ex, *ey, *q;
 };
 
+/* Wall seconds summed over the steps. neighbour, forces and solve partition a step;
+   search is the neighbour-list part of neighbour, and assembly, analysis,
+   factorisation and triangular (the preconditioner's) are parts of solve; the rest of
+   solve is the Krylov iteration itself (operator products, Hessian products, dots). */
 struct timing {
 	double neighbour, forces, solve;
+	double search, assembly, analysis, factorisation, triangular;
 };
 
 struct sim {
@@ -68,6 +76,7 @@ struct sim {
 	const struct linsolve_method *ls;
 	double t, dissipated;
 	long step;
+	double skin;               /* Verlet skin of nl in use [m] (case key skin; full_implicit: >= 0.5 l0) */
 	/* work */
 	double *fx, *fy;           /* explicit forces */
 	double *lam;               /* bulk-viscous coefficient per particle (lambda, + kappa dt) */

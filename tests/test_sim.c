@@ -134,6 +134,52 @@ static void test_full_implicit(void **state)
 	(void)b;
 }
 
+/* The analytic Hessian product of the full-implicit step (two linear pair sweeps)
+   against central differences of the force, on a disordered drop (jitter 0.2 l0, so
+   that strains of both signs, the strain clip and pairs near both cut-offs occur),
+   under each [choice] that changes the energy. The difference quotient is accurate to
+   about 1e-10 of |H v| here (truncation h^2 and round-off eps |F| / h at h |v| = 1e-6 l0). */
+static void test_full_hessian(void **state)
+{
+	(void)state;
+	const char *variants[] = { "", "ps_clip = yes", "ns0_self = yes", "strain_clip = no",
+				   "normalisation = N0", "surface_model = none" };
+	for (size_t q = 0; q < sizeof variants / sizeof variants[0]; q++) {
+		char text[1024];
+		snprintf(text, sizeof text, "%sjitter = 0.2\nseed = 3\nintegrator = full_implicit\n%s\n", DROP,
+			 variants[q]);
+		struct sim s;
+		sim_from_text(&s, text);
+		size_t n = s.P.n;
+		double *v = calloc(2 * n, sizeof *v), *ha = calloc(2 * n, sizeof *ha), *hf = calloc(2 * n, sizeof *hf);
+		assert_non_null(v);
+		assert_non_null(ha);
+		assert_non_null(hf);
+		unsigned long long r = 12345;
+		for (size_t i = 0; i < s.P.nf; i++)
+			for (int c = 0; c < 2; c++) {
+				r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+				v[c * n + i] = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+			}
+		struct mpf_error err = { 0 };
+		assert_int_equal(integrator_full_hessian(&s, v, ha, 0, &err), MPF_OK);
+		assert_int_equal(integrator_full_hessian(&s, v, hf, 1, &err), MPF_OK);
+		double d2 = 0, a2 = 0;
+		for (size_t i = 0; i < 2 * n; i++) {
+			d2 += (ha[i] - hf[i]) * (ha[i] - hf[i]);
+			a2 += hf[i] * hf[i];
+		}
+		double rel = a2 > 0 ? sqrt(d2 / a2) : sqrt(d2);
+		print_message("  [%s] |Hv analytic - Hv fd| / |Hv| = %.2e\n", variants[q], rel);
+		if (strcmp(variants[q], "surface_model = none") != 0 || a2 > 0)
+			assert_true(rel < 1e-8);
+		free(v);
+		free(ha);
+		free(hf);
+		sim_free(&s);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -141,6 +187,7 @@ int main(void)
 		cmocka_unit_test(test_energy_budget_order),
 		cmocka_unit_test(test_energy_with_surface_tension),
 		cmocka_unit_test(test_full_implicit),
+		cmocka_unit_test(test_full_hessian),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
