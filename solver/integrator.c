@@ -49,7 +49,7 @@ static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_err
 	double t2 = omp_get_wtime();
 
 	/* 4: the implicit dissipative step, an SPD system over the fluid velocities */
-	struct linop A = { 2 * n, ops_apply, NULL, s };
+	struct linop A = { 2 * n, ops_apply, NULL, s, 0.0 };
 	if (s->c.preconditioner == PRECOND_BLOCK_JACOBI) {
 		ops_block_jacobi_setup(s);
 		A.precond = ops_block_jacobi;

@@ -307,7 +307,9 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		s->lam[k] = s->c.lambda + (active ? s->c.kappa * dt : 0.0);
 	}
 	double ta = omp_get_wtime(), tforce = 0.0;
-	struct linop J = { 2 * n, jacobian_apply, NULL, &f };
+	/* the recurrence of CR drifts to ~1e-10 of the residual (linsolve.c): fine for the
+	   inexact Newton steps, whose forcing terms lie far above that */
+	struct linop J = { 2 * n, jacobian_apply, NULL, &f, 1e-8 };
 	if (s->c.preconditioner == PRECOND_WOODBURY) {
 		if ((st = woodbury_setup(s, err))) {
 			full_free(&f);

@@ -61,7 +61,9 @@ static int initial_residual(const struct linop *A, const double *b, double *x, d
    recurrence z -= alpha M^-1 A p: with a nearly exact preconditioner (Woodbury,
    whose cancellation leaves ~1e-10 relative error) the recurrence drifts away from
    M^-1 r after one step and the residual stagnates near 3e-10. Cost per iteration:
-   one operator and two preconditioner applications. */
+   one operator and two preconditioner applications. A solve to a loose tolerance
+   (tol >= A->recurrence_tol, the inexact Newton steps of full_implicit) uses the
+   recurrence and one preconditioner application per iteration. */
 static int solve_cr(const struct linop *A, const double *b, double *x, double tol, int maxit,
 		    double *w, struct linsolve_result *res)
 {
@@ -89,7 +91,13 @@ static int solve_cr(const struct linop *A, const double *b, double *x, double to
 		res->residual = sqrt(linsolve_dot(r, r, n)) / bn;
 		if (res->residual <= tol)
 			return MPF_OK;
-		precond(A, r, z);
+		if (A->recurrence_tol > 0.0 && tol >= A->recurrence_tol) {
+#pragma omp parallel for schedule(static)
+			for (size_t i = 0; i < n; i++)
+				z[i] -= alpha * q[i];
+		} else {
+			precond(A, r, z);
+		}
 		A->apply(A->ctx, z, Az);
 		double rho1 = linsolve_dot(z, Az, n);
 		double beta = rho1 / rho;

@@ -14,6 +14,10 @@ struct linop {
 	void (*apply)(void *ctx, const double *x, double *y);      /* y = A x */
 	void (*precond)(void *ctx, const double *r, double *z);    /* z = M^-1 r; NULL: identity */
 	void *ctx;
+	/* CR only: below this relative tolerance z = M^-1 r is recomputed each iteration
+	   (one more preconditioner application); at or above it the recurrence
+	   z -= alpha M^-1 A p is accurate enough. 0: always recompute. */
+	double recurrence_tol;
 };
 
 struct linsolve_result {
