@@ -73,6 +73,10 @@ static const struct key keys[] = {
 	  "full_implicit: largest forcing term of the inexact Newton steps (Eisenstat-Walker); 0: every linear solve to 0.1 newton_tol" },
 	{ "hessian", K_ENUM, OFF(hessian), 1, 0, 0, 0, hessians, 0,
 	  "full_implicit: Hessian-vector products analytic (two linear pair sweeps) | fd (central differences of the force)" },
+	{ "settle_rate", K_DOUBLE, OFF(settle_rate), 1, 0, 1e6, 0, NULL, 0,
+	  "settling drag rate c [1/s]: a force -c m u on every fluid particle while t < settle_until" },
+	{ "settle_until", K_DOUBLE, OFF(settle_until), 1, 0, 1e9, 0, NULL, 0,
+	  "end of the settling phase [s] (0: none); the drag vanishes at rest, so the equilibrium is the model's" },
 	{ "skin", K_DOUBLE, OFF(skin), 1, 0, 10, 0, NULL, 0,
 	  "Verlet skin of the neighbour list [l0]: rebuilt when a particle has moved skin / 2 (0: every step)" },
 	/* physics */

@@ -53,6 +53,7 @@ struct case_params {
 	/* the [choice] full-implicit Newton settings */
 	int newton_max, hessian;
 	double skin;             /* Verlet skin of the neighbour list, units of l0 */
+	double settle_rate, settle_until;  /* settling drag rate [1/s] and its end time [s] */
 	double newton_tol, newton_eta;
 	/* bookkeeping: which keys were given */
 	unsigned char given[128];

@@ -15,7 +15,7 @@ static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_err
 {
 	struct particles *P = &s->P;
 	size_t n = P->n, nf = P->nf;
-	double dt = s->c.dt, m = s->k.m, alpha = m / dt, kappa = s->c.kappa;
+	double dt = s->c.dt, m = s->k.m, alpha = m / dt, kappa = s->c.kappa, alpha_eff = sim_alpha(s);
 	double t0 = omp_get_wtime();
 
 	/* 1-2: move, neighbours, densities and surface fields at the new positions */
@@ -33,12 +33,13 @@ static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_err
 	ops_strain_pressure(s, P->p);
 	ops_pressure_force(s, P->p, s->fx, s->fy);
 	double gx = m * s->c.gravity[0], gy = m * s->c.gravity[1];
-	/* rhs = (m/dt) u*, with u* = u + dt F / m; u* is also the warm start */
+	/* rhs = (m/dt) u*, with u* = u + dt F / m; u* (damped by the settling drag, if
+	   any) is also the warm start */
 	for (size_t i = 0; i < nf; i++) {
 		s->rhs[i] = alpha * P->u[i] + s->fx[i] + gx;
 		s->rhs[n + i] = alpha * P->v[i] + s->fy[i] + gy;
-		s->vec[i] = s->rhs[i] / alpha;
-		s->vec[n + i] = s->rhs[n + i] / alpha;
+		s->vec[i] = s->rhs[i] / alpha_eff;
+		s->vec[n + i] = s->rhs[n + i] / alpha_eff;
 	}
 	for (size_t i = nf; i < n; i++)
 		s->rhs[i] = s->rhs[n + i] = s->vec[i] = s->vec[n + i] = 0.0;

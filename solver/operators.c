@@ -187,7 +187,7 @@ void ops_apply(void *sim, const double *x, double *y)
 	const struct pairs *op = &s->op;
 	size_t n = s->P.n, nf = s->P.nf;
 	const double *u = x, *v = x + n;
-	double *g = s->g, V = s->k.V, alpha = s->k.m / s->c.dt;
+	double *g = s->g, V = s->k.V, alpha = sim_alpha(s);
 #pragma omp parallel for schedule(static)
 	for (size_t k = 0; k < n; k++) {
 		double d = 0.0;
@@ -223,7 +223,7 @@ void ops_block_jacobi_setup(struct sim *s)
 {
 	const struct pairs *op = &s->op;
 	size_t nf = s->P.nf;
-	double V = s->k.V, alpha = s->k.m / s->c.dt, mu = s->c.mu;
+	double V = s->k.V, alpha = sim_alpha(s), mu = s->c.mu;
 	int central = s->c.viscosity == VISC_CENTRAL;
 	double coef = V * mu * (central ? 2.0 * (MPF_DIM + 2) : 2.0);
 #pragma omp parallel for schedule(static)
@@ -280,6 +280,9 @@ double ops_dissipation_rate(struct sim *s)
 	for (size_t k = 0; k < n; k++)
 		sum += P->div[k] * P->div[k];
 	sum *= s->k.V * s->c.lambda;
+	if (s->drag > 0.0)  /* the settling drag's 2 D = c m |u|^2 */
+		for (size_t i = 0; i < P->nf; i++)
+			sum += s->drag * s->k.m * (P->u[i] * P->u[i] + P->v[i] * P->v[i]);
 	if (s->c.mu != 0.0) {
 		memset(s->fx, 0, n * sizeof *s->fx);
 		memset(s->fy, 0, n * sizeof *s->fy);

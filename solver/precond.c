@@ -114,7 +114,7 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 	w->C = assemble(s, cm);
 	if (!w->C)
 		return mpf_fail(err, MPF_ENOMEM, "preconditioner: cannot assemble C");
-	w->alpha = s->k.m / s->c.dt;
+	w->alpha = sim_alpha(s);
 	double t1 = omp_get_wtime();
 	w->L = cholmod_analyze(w->C, cm);
 	double t2 = omp_get_wtime();

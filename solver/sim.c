@@ -155,6 +155,10 @@ int sim_refresh(struct sim *s, struct mpf_error *err)
 
 int sim_step(struct sim *s, struct mpf_error *err)
 {
+	/* the settling phase of the static benchmarks: a drag that vanishes at rest, so
+	   the equilibrium it leads to is that of the undamped model (t within half a step
+	   of settle_until counts as reached, against round-off in t) */
+	s->drag = s->t < s->c.settle_until - 0.5 * s->c.dt ? s->c.settle_rate : 0.0;
 	int st = s->integ->step(s, err);
 	if (st)
 		return st;

@@ -77,6 +77,7 @@ struct sim {
 	double t, dissipated;
 	long step;
 	double skin;               /* Verlet skin of nl in use [m] (case key skin; full_implicit: >= 0.5 l0) */
+	double drag;               /* settling drag rate of this step [1/s]: settle_rate while t < settle_until */
 	/* work */
 	double *fx, *fy;           /* explicit forces */
 	double *lam;               /* bulk-viscous coefficient per particle (lambda, + kappa dt) */
@@ -104,6 +105,13 @@ int sim_move(struct sim *s, struct mpf_error *err);
 
 /* One time step with the chosen integrator; checks NaN/Inf and the domain. */
 int sim_step(struct sim *s, struct mpf_error *err);
+
+/* The mass term of the implicit velocity system, m/dt plus the settling drag m c
+   (an implicit force -c m u: (m/dt + c m) u_new = (m/dt) u* + F). */
+static inline double sim_alpha(const struct sim *s)
+{
+	return s->k.m / s->c.dt + s->k.m * s->drag;
+}
 
 /* --- operators (operators.c); Cn is M0 or N0 by the normalisation [choice] --- */
 void ops_pairs(struct sim *s);
