@@ -36,13 +36,22 @@ $(B)/libsolver.a: $(SOLVER_OBJ)
 $(B)/mpf: $(B)/solver/mpf.o $(B)/libsolver.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 
+# --- the data library: the solver's files read, results written (issue 12) -----
+# The data flow is solver -> data -> verify -> figures/report: libdata links
+# libsolver (case parser, status codes), and verify/, figures/, report/ link libdata.
+DATA_SRC := $(wildcard data/*.c)
+DATA_OBJ := $(DATA_SRC:%.c=$(B)/%.o)
+DATA_LIBS := -ljson-c
+$(B)/libdata.a: $(DATA_OBJ)
+	$(AR) rcs $@ $^
+
 # --- the V&V harness ----------------------------------------------------------
 VERIFY_SRC := $(filter-out verify/vv.c,$(wildcard verify/*.c))
 VERIFY_OBJ := $(VERIFY_SRC:%.c=$(B)/%.o)
 $(B)/libverify.a: $(VERIFY_OBJ)
 	$(AR) rcs $@ $^
-$(B)/vv: $(B)/verify/vv.o $(B)/libverify.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+$(B)/vv: $(B)/verify/vv.o $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(DATA_LIBS)
 
 # --- the off-screen renderer ---------------------------------------------------
 $(B)/figures/%.o: CFLAGS += $(shell pkg-config --cflags osmesa libpng 2>/dev/null)
@@ -51,13 +60,13 @@ $(B)/render: $(B)/figures/render.o
 
 $(B)/%.o: %.c $(B)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Isolver -Iverify -DSRCDIR=\"$(CURDIR)\" -c -o $@ $<
+	$(CC) $(CFLAGS) -Isolver -Idata -Iverify -DSRCDIR=\"$(CURDIR)\" -c -o $@ $<
 
 # --- unit tests ----------------------------------------------------------------
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
-$(B)/tests/%: $(B)/tests/%.o $(B)/libverify.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(CMOCKA)
+$(B)/tests/%: $(B)/tests/%.o $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(DATA_LIBS) $(CMOCKA)
 
 test: $(TEST_BIN) $(B)/mpf $(B)/render
 	@sh tests/run.sh $(TEST_BIN)

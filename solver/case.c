@@ -448,3 +448,14 @@ void case_write(const struct case_params *c, FILE *f)
 		}
 	}
 }
+
+int case_given(const struct case_params *c, const char *key)
+{
+	return given(c, key);
+}
+
+int case_parse(struct case_params *c, const char *path, struct mpf_error *err)
+{
+	struct parse_ctx x = { .c = c, .err = err };
+	return parse_file(&x, path);
+}

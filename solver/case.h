@@ -79,4 +79,11 @@ void case_write(const struct case_params *c, FILE *f);
 
 const char *case_integrator_name(int integ);
 
+/* Whether the case text gave the key (1) or it holds its default (0). */
+int case_given(const struct case_params *c, const char *key);
+
+/* Parse a case file like case_load, without the overrides and without case_finish:
+   for readers of a part of a case (reference/table1.ini) or a run's case.txt. */
+int case_parse(struct case_params *c, const char *path, struct mpf_error *err);
+
 #endif

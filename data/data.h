@@ -1,0 +1,93 @@
+/* The suite's data files, read and written in one place (issue 12): what the solver
+   writes (series.csv, legacy VTK snapshots, run.json, case.txt and case files) is read
+   here by the harness (verify/), the renderer (figures/) and the report tool (report/);
+   results.json is written here with json-c. The data flow is solver -> data -> verify
+   -> figures/report: this library links libsolver (case parser, status codes) and
+   nothing of verify/, figures/ or report/. Functions return MPF_OK or an MPF_E* code
+   with a message in struct mpf_error that names the file and, for bad content, the
+   line ("path:line: ..."); none prints or exits (house rule 7). */
+#ifndef DATA_H
+#define DATA_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include <json-c/json.h>
+
+#include "case.h"
+#include "status.h"
+
+/* --- series.csv (solver/output.c): a header of column names, then rows of numbers --- */
+struct data_series {
+	size_t n, ncol, cap;           /* rows, columns, allocated rows */
+	char (*name)[24];              /* column names, in file order */
+	double **col;                  /* col[c][row] */
+};
+/* Strict: every cell a number (nan and inf included), as many as the header has. */
+int data_series_read(const char *path, struct data_series *s, struct mpf_error *err);
+/* The harness's figure tables (out/data/NAME.csv): '#' comment lines and blank lines
+   are skipped, a cell that is not a number (a run name) reads as NaN, a short row is
+   padded with NaN. The header rule and the error messages are those of series.csv. */
+int data_table_read(const char *path, struct data_series *s, struct mpf_error *err);
+const double *data_series_col(const struct data_series *s, const char *name);
+void data_series_free(struct data_series *s);
+
+/* --- legacy VTK ASCII POLYDATA snapshots (solver/output.c output_vtk): POINTS,
+   VERTICES, POINT_DATA with SCALARS (1 to 4 components, LOOKUP_TABLE) and VECTORS --- */
+#define DATA_SNAP_FIELDS 24
+struct data_snap {
+	double t;                      /* from the title line "... t=<t> step=<n> ...", NaN if none */
+	long step;                     /* -1 if none */
+	size_t n;                      /* points */
+	double *x, *y;                 /* positions (z is dropped: the solver is 2D) */
+	int nfield;
+	char fname[DATA_SNAP_FIELDS][32];
+	int ncomp[DATA_SNAP_FIELDS];   /* 1 for SCALARS, 3 for VECTORS */
+	double *f[DATA_SNAP_FIELDS];   /* f[k][i * ncomp + c] */
+};
+int data_snap_read(const char *path, struct data_snap *s, struct mpf_error *err);
+/* A field by name with ncomp components (1: scalar, 3: vector), NULL if none. */
+const double *data_snap_field(const struct data_snap *s, const char *name, int ncomp);
+void data_snap_free(struct data_snap *s);
+/* The time of a snapshot from its title line alone (fast, for listing), NaN if none. */
+double data_snap_time(const char *path);
+/* Paths of dir/snap_*.vtk in time order (malloc'd array of malloc'd strings). */
+int data_snap_list(const char *dir, char ***paths, size_t *n, struct mpf_error *err);
+void data_paths_free(char **paths, size_t n);
+
+/* --- run.json (solver/mpf.c): what ran, how it ended, how long it took. A key that
+   is absent reads as "" / NaN / 0 (the caller decides); bad JSON is an error. --- */
+struct data_run {
+	char name[128], status[16];    /* status "ok" or "failed" */
+	char message[256];
+	double wall_s, t;              /* NaN when absent */
+	long particles, fluid, steps;  /* 0 when absent */
+};
+int data_run_read(const char *path, struct data_run *r, struct mpf_error *err);
+
+/* --- case files through the solver's one parser (solver/case.c) --- */
+#define DATA_CASE_KEYS 96
+struct data_case {
+	struct case_params c;          /* as case_parse reads it (case_finish is not applied) */
+	int n;                         /* the keys the file gives, as case_write renders them */
+	char key[DATA_CASE_KEYS][32], val[DATA_CASE_KEYS][160];
+};
+int data_case_read(const char *path, struct data_case *dc, struct mpf_error *err);
+/* The text of a key the file gives ("0.001", "symplectic"), NULL if it does not. */
+const char *data_case_get(const struct data_case *dc, const char *key);
+
+/* --- JSON with json-c --- */
+/* A number as the suite writes it, %.10g, or null when not finite. */
+struct json_object *data_json_num(double v);
+struct json_object *data_json_nums(const double *v, size_t n);
+/* Add to an object (key) or an array (key NULL); the value is taken over. */
+void data_json_add(struct json_object *o, const char *key, struct json_object *v);
+/* Write pretty-printed (two blanks per level), a newline at the end. */
+int data_json_write(const char *path, struct json_object *o, struct mpf_error *err);
+/* Read a JSON object; *o is NULL on error. */
+int data_json_read(const char *path, struct json_object **o, struct mpf_error *err);
+
+/* mkdir -p: MPF_OK or MPF_EIO naming the folder */
+int data_mkdirs(const char *path, struct mpf_error *err);
+
+#endif

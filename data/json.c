@@ -1,0 +1,103 @@
+/* JSON reading and writing with json-c: results.json (written by the harness), run.json
+   (read here), and whatever else the suite exchanges as JSON. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "data.h"
+
+struct json_object *data_json_num(double v)
+{
+	if (!isfinite(v))
+		return NULL;   /* json-c writes a NULL member as null */
+	/* %.10g, as every number of results.json has been written: the report reads them
+	   back, and ten digits keep its values stable against round-off in the last bits */
+	char b[32];
+	snprintf(b, sizeof b, "%.10g", v);
+	return json_object_new_double_s(strtod(b, NULL), b);
+}
+
+struct json_object *data_json_nums(const double *v, size_t n)
+{
+	struct json_object *a = json_object_new_array();
+	for (size_t i = 0; a && i < n; i++)
+		json_object_array_add(a, data_json_num(v[i]));
+	return a;
+}
+
+void data_json_add(struct json_object *o, const char *key, struct json_object *v)
+{
+	if (key)
+		json_object_object_add(o, key, v);
+	else
+		json_object_array_add(o, v);
+}
+
+int data_json_write(const char *path, struct json_object *o, struct mpf_error *err)
+{
+	const char *text = json_object_to_json_string_ext(o, JSON_C_TO_STRING_PRETTY | JSON_C_TO_STRING_SPACED |
+							  JSON_C_TO_STRING_NOSLASHESCAPE);
+	if (!text)
+		return mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
+	FILE *f = fopen(path, "w");
+	if (!f)
+		return mpf_fail(err, MPF_EIO, "%s: cannot write", path);
+	fputs(text, f);
+	fputc('\n', f);
+	if (fclose(f) != 0)
+		return mpf_fail(err, MPF_EIO, "%s: write failed", path);
+	return MPF_OK;
+}
+
+int data_json_read(const char *path, struct json_object **o, struct mpf_error *err)
+{
+	*o = NULL;
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return mpf_fail(err, MPF_EIO, "%s: cannot open", path);
+	size_t len = 0, cap = 1 << 14;
+	char *b = malloc(cap);
+	while (b && (len += fread(b + len, 1, cap - len, f)) == cap) {
+		char *w = realloc(b, cap *= 2);
+		if (!w)
+			free(b);
+		b = w;
+	}
+	fclose(f);
+	if (!b)
+		return mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
+	struct json_tokener *tk = json_tokener_new();
+	if (!tk) {
+		free(b);
+		return mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
+	}
+	struct json_object *v = json_tokener_parse_ex(tk, b, (int)len);
+	enum json_tokener_error je = json_tokener_get_error(tk);
+	size_t end = json_tokener_get_parse_end(tk);
+	int st = MPF_OK;
+	if (je == json_tokener_continue)
+		je = json_tokener_error_parse_eof;   /* the text stopped inside a value */
+	if (!v || je != json_tokener_success) {
+		long line = 1;
+		for (size_t i = 0; i < end && i < len; i++)
+			line += b[i] == '\n';
+		st = mpf_fail(err, MPF_EIO, "%s:%ld: not JSON: %s", path, line, json_tokener_error_desc(je));
+	} else if (!json_object_is_type(v, json_type_object))
+		st = mpf_fail(err, MPF_EIO, "%s:1: not a JSON object", path);
+	else {
+		for (size_t i = end; i < len && !st; i++)
+			if (!strchr(" \t\r\n", b[i])) {
+				long line = 1;
+				for (size_t k = 0; k < i; k++)
+					line += b[k] == '\n';
+				st = mpf_fail(err, MPF_EIO, "%s:%ld: text after the JSON object", path, line);
+			}
+	}
+	json_tokener_free(tk);
+	free(b);
+	if (st)
+		json_object_put(v);
+	else
+		*o = v;
+	return st;
+}
