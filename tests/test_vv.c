@@ -139,33 +139,6 @@ static void test_case_runs(void **state)
 	assert_int_not_equal(vv_case_load(&vc, path, "most", &err), MPF_OK);
 }
 
-static void test_readers(void **state)
-{
-	(void)state;
-	struct mpf_error err = { 0 };
-	struct vv_series s;
-	const char *p = tmp_write("series.csv", "t,ekin,p_int\n0,1,2.5\n0.01,0.5,-3e-2\n");
-	assert_int_equal(vv_series_read(p, &s, &err), MPF_OK);
-	assert_int_equal(s.n, 2);
-	assert_true(vv_series_col(&s, "p_int")[1] == -3e-2);
-	assert_null(vv_series_col(&s, "es"));
-	vv_series_free(&s);
-	p = tmp_write("bad.csv", "t,ekin\n0,1\n0.01,x\n");
-	assert_int_not_equal(vv_series_read(p, &s, &err), MPF_OK);
-	assert_non_null(strstr(err.msg, "bad.csv:3"));
-
-	struct vv_snap v;
-	p = tmp_write("snap.vtk", "# vtk DataFile Version 3.0\nmpf snapshot t=1.250000 step=1250 case=x\nASCII\n"
-			 "DATASET POLYDATA\nPOINTS 2 double\n0 1 0\n2 3 0\nVERTICES 2 4\n1 0\n1 1\nPOINT_DATA 2\n"
-			 "SCALARS type int 1\nLOOKUP_TABLE default\n0\n1\nSCALARS e_s double 1\nLOOKUP_TABLE default\n"
-			 "0.5\n1e-3\nVECTORS velocity double\n0 0 0\n1 1 0\n");
-	assert_int_equal(vv_snap_read(p, &v, &err), MPF_OK);
-	assert_true(v.t == 1.25 && v.n == 2 && v.x[1] == 2 && v.y[1] == 3);
-	assert_true(vv_snap_field(&v, "type")[1] == 1 && vv_snap_field(&v, "e_s")[1] == 1e-3);
-	assert_null(vv_snap_field(&v, "velocity"));
-	vv_snap_free(&v);
-}
-
 /* Regression: within tolerance passes, outside or unrecorded fails; a passing check
    recorded as "pass" must keep passing. Reproduction: band and ratio. */
 static void test_gate(void **state)
@@ -229,7 +202,6 @@ int main(void)
 		cmocka_unit_test(test_energy_measures),
 		cmocka_unit_test_setup_teardown(test_case_errors, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_case_runs, tmp_setup, tmp_teardown),
-		cmocka_unit_test_setup_teardown(test_readers, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_gate, tmp_setup, tmp_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "case.h"
+#include "data.h"
 #include "status.h"
 
 #ifndef M_PI
@@ -76,30 +77,8 @@ int vv_case_runs(const struct vv_case *vc, const char *root, struct vv_run *runs
 int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const char *stampdir,
 	    struct mpf_error *err);
 
-/* --- data files (vv_io.c) --- */
-struct vv_series {
-	size_t n, ncol, cap;
-	char (*name)[24];
-	double **col;
-};
-int vv_series_read(const char *path, struct vv_series *s, struct mpf_error *err);
-const double *vv_series_col(const struct vv_series *s, const char *name);
-void vv_series_free(struct vv_series *s);
-
-#define VV_SNAP_FIELDS 12
-struct vv_snap {
-	double t;
-	size_t n;
-	double *x, *y;
-	int nfield;
-	char fname[VV_SNAP_FIELDS][24];
-	double *f[VV_SNAP_FIELDS];
-};
-int vv_snap_read(const char *path, struct vv_snap *s, struct mpf_error *err);
-const double *vv_snap_field(const struct vv_snap *s, const char *name);
-void vv_snap_free(struct vv_snap *s);
-/* Paths of dir/snap_*.vtk in time order (malloc'd array of malloc'd strings). */
-int vv_snap_list(const char *dir, char ***paths, size_t *n, struct mpf_error *err);
+/* --- run folders (vv_io.c); the files themselves are read by data/ (data.h) --- */
+/* run.json into r (found, ok: status ok and t reached t_end); an error names the file */
 int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err);
 /* mkdir -p; 0 or -1 with errno */
 int vv_mkdirs(const char *path);

@@ -73,14 +73,14 @@ double vv_max_drift(const double *a, size_t n)
 }
 
 /* Columns of a run's series.csv; fails naming the missing one. */
-static int series_cols(const struct vv_run *r, struct vv_series *s, const char *const *names,
+static int series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
 		       const double **cols, int ncols, struct mpf_error *err)
 {
 	char path[700];
 	snprintf(path, sizeof path, "%s/series.csv", r->dir);
-	int st = vv_series_read(path, s, err);
+	int st = data_series_read(path, s, err);
 	for (int k = 0; !st && k < ncols; k++)
-		if (!(cols[k] = vv_series_col(s, names[k])))
+		if (!(cols[k] = data_series_col(s, names[k])))
 			st = mpf_fail(err, MPF_EIO, "%s: no column '%s'", path, names[k]);
 	if (!st && s->n < 2)
 		st = mpf_fail(err, MPF_EIO, "%s: fewer than two rows", path);
@@ -172,7 +172,7 @@ static int judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int 
 		b->run_sigma[i] = NAN;
 		if (!r->ok)
 			continue;
-		struct vv_series s;
+		struct data_series s;
 		const char *names[] = { "t", "rx", "rx_edge", "es" };
 		const double *col[4];
 		if ((st = series_cols(r, &s, names, col, 4, err)))
@@ -201,7 +201,7 @@ static int judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int 
 		if (!r->extra && !wrote) {
 			FILE *f = data_open(datadir, vc->data_name, "_rx.csv", err);
 			if (!f) {
-				vv_series_free(&s);
+				data_series_free(&s);
 				return err->code;
 			}
 			fprintf(f, "# %s, realisation %s: x radius (2 sqrt<(x - xc)^2>, and the half extent) and\n"
@@ -216,7 +216,7 @@ static int judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int 
 			fclose(f);
 			wrote = 1;
 		}
-		vv_series_free(&s);
+		data_series_free(&s);
 	}
 	b->nk = K;
 	vv_bench_realisations(b);
@@ -297,7 +297,7 @@ static int judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nrun
 		if (r->extra || !r->ok)
 			continue;
 		int ri = i / K, k = i % K;
-		struct vv_series s;
+		struct data_series s;
 		/* pm_int: the mechanical (virial) pressure of the same particles, which the
 		   Eq. (6) pressure misses the bulk many-body tension of (reproduction study) */
 		const char *names[] = { "t", "ekin", "p_int", "p_layer", "vmax", "pm_int" };
@@ -329,7 +329,7 @@ static int judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nrun
 		l->sem = l->ok ? fs.sem : NAN;
 		l->player = sl / (i1 - i0);
 		l->vmax = sv / (i1 - i0);
-		vv_series_free(&s);
+		data_series_free(&s);
 	}
 	/* per radius: mean over realisations; error from the realisation spread and the
 	   block-averaged sem of each time average, sqrt((sd^2 + <sem^2>) / K) */
@@ -450,7 +450,7 @@ struct meniscus {
 	int st;
 };
 
-static void meniscus_fit(const struct vv_snap *s, const double *type, const double *surf, const double *gap,
+static void meniscus_fit(const struct data_snap *s, const double *type, const double *surf, const double *gap,
 			 double margin, double l0, struct meniscus *m, FILE *pts, int tag)
 {
 	size_t n = 0, nc = 0;
@@ -504,15 +504,15 @@ static int judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nrun
 			continue;
 		char **paths;
 		size_t np;
-		if ((st = vv_snap_list(r->dir, &paths, &np, err)))
+		if ((st = data_snap_list(r->dir, &paths, &np, err)))
 			break;
 		double sg[1024], hh[1024], a1[1024], a2[1024], hc[1024], ts[1024];
 		size_t m = 0;
 		for (size_t k = 0; k < np && !st; k++) {
-			struct vv_snap s;
-			if ((st = vv_snap_read(paths[k], &s, err)))
+			struct data_snap s;
+			if ((st = data_snap_read(paths[k], &s, err)))
 				break;
-			const double *type = vv_snap_field(&s, "type"), *surf = vv_snap_field(&s, "surface");
+			const double *type = data_snap_field(&s, "type", 1), *surf = data_snap_field(&s, "surface", 1);
 			if (!type || !surf)
 				st = mpf_fail(err, MPF_EIO, "%s: no 'type' or 'surface' field", paths[k]);
 			else if (s.t >= vc->t_end - vc->avg_window - 1e-9 && m < 1024) {
@@ -544,7 +544,7 @@ static int judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nrun
 					m1.st ? NAN : m1.fc.xc, m1.st ? NAN : m1.fc.yc, m2.st ? NAN : m2.fc.xc,
 					m2.st ? NAN : m2.fc.yc, m1.centre, m2.centre, sig);
 			}
-			vv_snap_free(&s);
+			data_snap_free(&s);
 		}
 		for (size_t k = 0; k < np; k++)
 			free(paths[k]);

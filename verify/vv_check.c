@@ -162,11 +162,11 @@ static int kernel_checks(const struct vv_case *vc, const struct vv_run *runs, in
 	return MPF_OK;
 }
 
-static int read_series(const struct vv_run *r, struct vv_series *s, struct mpf_error *err)
+static int read_series(const struct vv_run *r, struct data_series *s, struct mpf_error *err)
 {
 	char path[700];
 	snprintf(path, sizeof path, "%s/series.csv", r->dir);
-	return vv_series_read(path, s, err);
+	return data_series_read(path, s, err);
 }
 
 static int clustering_check(const struct vv_case *vc, const struct vv_run *runs, int nruns, struct vv_checks *ck,
@@ -178,11 +178,11 @@ static int clustering_check(const struct vv_case *vc, const struct vv_run *runs,
 	for (int i = 0; i < nruns; i++) {
 		if (!runs[i].found)
 			continue;
-		struct vv_series s;
+		struct data_series s;
 		int st = read_series(&runs[i], &s, err);
 		if (st)
 			return st;
-		const double *d = vv_series_col(&s, "dmin");
+		const double *d = data_series_col(&s, "dmin");
 		m[n] = INFINITY;
 		for (size_t k = 0; d && k < s.n; k++)
 			m[n] = fmin(m[n], d[k]);
@@ -191,7 +191,7 @@ static int clustering_check(const struct vv_case *vc, const struct vv_run *runs,
 			snprintf(where, sizeof where, "%s", runs[i].variant);
 		}
 		n++;
-		vv_series_free(&s);
+		data_series_free(&s);
 	}
 	double sd = 0, mu = 0;
 	for (int i = 0; i < n; i++)
@@ -217,22 +217,22 @@ static int conservation_checks(const struct vv_case *vc, const struct vv_run *ru
 		const struct vv_run *r = &runs[i];
 		if (r->extra || !r->ok)
 			continue;
-		struct vv_series s;
+		struct data_series s;
 		int st = read_series(r, &s, err);
 		if (st)
 			return st;
 		const char *names[] = { "t", "px", "py", "lz", "ekin", "ep", "es", "eg", "emech", "etotal" };
 		const double *col[10];
 		for (int k = 0; k < 10; k++)
-			if (!(col[k] = vv_series_col(&s, names[k]))) {
-				vv_series_free(&s);
+			if (!(col[k] = data_series_col(&s, names[k]))) {
+				data_series_free(&s);
 				return mpf_fail(err, MPF_EIO, "%s/series.csv: no column '%s'", r->dir, names[k]);
 			}
 		double mN = c->mass * r->fluid, R2 = r->fluid * c->l0 * c->l0 / M_PI;
 		double vrms = sqrt(2.0 * col[4][0] / mN), rate = fmax(fabs(c->strain_rate), fabs(c->omega));
 		double dp = 0, *pot = malloc(s.n * sizeof(double));
 		if (!pot) {
-			vv_series_free(&s);
+			data_series_free(&s);
 			return mpf_fail(err, MPF_ENOMEM, "out of memory");
 		}
 		for (size_t k = 0; k < s.n; k++) {
@@ -252,7 +252,7 @@ static int conservation_checks(const struct vv_case *vc, const struct vv_run *ru
 			tol = t;
 		}
 		free(pot);
-		vv_series_free(&s);
+		data_series_free(&s);
 		K++;
 	}
 	double sd[4], mx[4];
@@ -289,19 +289,19 @@ static int conservation_checks(const struct vv_case *vc, const struct vv_run *ru
    long a run tracks another before round-off differences have grown (chaos). */
 static double departure(const struct vv_run *a, const struct vv_run *b)
 {
-	struct vv_series s, q;
+	struct data_series s, q;
 	struct mpf_error e = { 0 };
 	double t = NAN;
 	if (read_series(a, &s, &e))
 		return NAN;
 	if (!read_series(b, &q, &e)) {
-		const double *ta = vv_series_col(&s, "t"), *ra = vv_series_col(&s, "rx"), *rb = vv_series_col(&q, "rx");
+		const double *ta = data_series_col(&s, "t"), *ra = data_series_col(&s, "rx"), *rb = data_series_col(&q, "rx");
 		for (size_t k = 0; ta && ra && rb && k < s.n && k < q.n && isnan(t); k++)
 			if (fabs(ra[k] - rb[k]) > 1e-6 * ra[0])
 				t = ta[k];
-		vv_series_free(&q);
+		data_series_free(&q);
 	}
-	vv_series_free(&s);
+	data_series_free(&s);
 	return t;
 }
 
@@ -346,20 +346,20 @@ static int es_final_check(const struct vv_case *vc, const struct vv_run *runs, i
 		return MPF_OK;
 	}
 	snprintf(path, sizeof path, "%s/final.vtk", r->dir);
-	struct vv_snap s;
-	int st = vv_snap_read(path, &s, err);
+	struct data_snap s;
+	int st = data_snap_read(path, &s, err);
 	if (st)
 		return st;
-	const double *type = vv_snap_field(&s, "type"), *in = vv_snap_field(&s, "interior");
-	const double *es = vv_snap_field(&s, "e_s"), *sf = vv_snap_field(&s, "surface");
+	const double *type = data_snap_field(&s, "type", 1), *in = data_snap_field(&s, "interior", 1);
+	const double *es = data_snap_field(&s, "e_s", 1), *sf = data_snap_field(&s, "surface", 1);
 	if (!type || !in || !es || !sf) {
-		vv_snap_free(&s);
+		data_snap_free(&s);
 		return mpf_fail(err, MPF_EIO, "%s: missing type, interior, surface or e_s", path);
 	}
 	snprintf(path, sizeof path, "%s/es_per_particle.csv", datadir);
 	FILE *f = fopen(path, "w");
 	if (!f) {
-		vv_snap_free(&s);
+		data_snap_free(&s);
 		return mpf_fail(err, MPF_EIO, "%s: cannot write", path);
 	}
 	fprintf(f, "# %s, %s, t = %g: surface energy per particle (Eq. (10) summand), seed Fig. 5\n"
@@ -376,7 +376,7 @@ static int es_final_check(const struct vv_case *vc, const struct vv_run *runs, i
 	vv_check_add(ck, nm, tot > 0 ? near / tot : NAN, 0, 0.999, 0,
 		     "share of E_s on fluid particles within r_es of the free surface, final state of %s (Fig. 5)",
 		     r->variant);
-	vv_snap_free(&s);
+	data_snap_free(&s);
 	return MPF_OK;
 }
 
