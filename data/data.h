@@ -80,8 +80,15 @@ const char *data_case_get(const struct data_case *dc, const char *key);
 /* A number as the suite writes it, %.10g, or null when not finite. */
 struct json_object *data_json_num(double v);
 struct json_object *data_json_nums(const double *v, size_t n);
-/* Add to an object (key) or an array (key NULL); the value is taken over. */
+/* Add to an object (key) or append to an array (key NULL); v is taken over. */
 void data_json_add(struct json_object *o, const char *key, struct json_object *v);
+void data_json_add_num(struct json_object *o, const char *key, double v);
+void data_json_add_nums(struct json_object *o, const char *key, const double *v, size_t n);
+void data_json_add_str(struct json_object *o, const char *key, const char *s);
+void data_json_add_bool(struct json_object *o, const char *key, int b);
+/* A new object or array added under key; returned for filling. */
+struct json_object *data_json_add_object(struct json_object *o, const char *key);
+struct json_object *data_json_add_array(struct json_object *o, const char *key);
 /* Write pretty-printed (two blanks per level), a newline at the end. */
 int data_json_write(const char *path, struct json_object *o, struct mpf_error *err);
 /* Read a JSON object; *o is NULL on error. */

@@ -33,6 +33,40 @@ void data_json_add(struct json_object *o, const char *key, struct json_object *v
 		json_object_array_add(o, v);
 }
 
+void data_json_add_num(struct json_object *o, const char *key, double v)
+{
+	data_json_add(o, key, data_json_num(v));
+}
+
+void data_json_add_nums(struct json_object *o, const char *key, const double *v, size_t n)
+{
+	data_json_add(o, key, data_json_nums(v, n));
+}
+
+void data_json_add_str(struct json_object *o, const char *key, const char *s)
+{
+	data_json_add(o, key, json_object_new_string(s ? s : ""));
+}
+
+void data_json_add_bool(struct json_object *o, const char *key, int b)
+{
+	data_json_add(o, key, json_object_new_boolean(b != 0));
+}
+
+struct json_object *data_json_add_object(struct json_object *o, const char *key)
+{
+	struct json_object *c = json_object_new_object();
+	data_json_add(o, key, c);
+	return c;
+}
+
+struct json_object *data_json_add_array(struct json_object *o, const char *key)
+{
+	struct json_object *c = json_object_new_array();
+	data_json_add(o, key, c);
+	return c;
+}
+
 int data_json_write(const char *path, struct json_object *o, struct mpf_error *err)
 {
 	const char *text = json_object_to_json_string_ext(o, JSON_C_TO_STRING_PRETTY | JSON_C_TO_STRING_SPACED |

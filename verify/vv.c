@@ -29,7 +29,7 @@ static void usage(FILE *f)
 		"Exit status: 0 ok, 1 the regression gate failed, 2 usage or input/output error.\n");
 }
 
-static void provenance(struct vv_json *j)
+static void provenance(struct json_object *o)
 {
 	char commit[64] = "unknown", dirty[8] = "";
 	FILE *p = popen("git rev-parse HEAD 2>/dev/null", "r");
@@ -48,128 +48,111 @@ static void provenance(struct vv_json *j)
 	char date[32];
 	time_t now = time(NULL);
 	strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
-	vv_json_begin(j, "provenance", '{');
-	vv_json_str(j, "commit", commit);
-	vv_json_bool(j, "uncommitted_changes", dirty[0] != 0);
-	vv_json_str(j, "compiler", "gcc " __VERSION__);
-	vv_json_str(j, "date", date);
-	vv_json_num(j, "cores", omp_get_num_procs());
-	vv_json_end(j, '}');
+	struct json_object *j = data_json_add_object(o, "provenance");
+	data_json_add_str(j, "commit", commit);
+	data_json_add_bool(j, "uncommitted_changes", dirty[0] != 0);
+	data_json_add_str(j, "compiler", "gcc " __VERSION__);
+	data_json_add_str(j, "date", date);
+	data_json_add_num(j, "cores", omp_get_num_procs());
 }
 
-static void write_bench(struct vv_json *j, const struct vv_bench *b, const struct vv_table *paper)
+static void write_bench(struct json_object *o, const struct vv_bench *b, const struct vv_table *paper)
 {
-	vv_json_begin(j, b->name, '{');
-	vv_json_str(j, "method", b->method);
-	vv_json_num(j, "sigma", b->sigma);
-	vv_json_num(j, "sigma_err", b->sigma_err);
-	vv_json_num(j, "sigma_spread", b->sigma_spread);
-	vv_json_nums(j, "sigma_realisations", b->sigma_k, b->nk);
+	struct json_object *j = data_json_add_object(o, b->name);
+	data_json_add_str(j, "method", b->method);
+	data_json_add_num(j, "sigma", b->sigma);
+	data_json_add_num(j, "sigma_err", b->sigma_err);
+	data_json_add_num(j, "sigma_spread", b->sigma_spread);
+	data_json_add_nums(j, "sigma_realisations", b->sigma_k, b->nk);
 	for (int e = 0; e < paper->n; e++)
 		if (strcmp(paper->sec[e], b->name) == 0) {
 			char key[96];
 			snprintf(key, sizeof key, "paper_%s", paper->key[e]);
-			vv_json_num(j, key, atof(paper->val[e]));
+			data_json_add_num(j, key, atof(paper->val[e]));
 		}
 	for (size_t i = 0; i < b->nit; i++) {
 		const struct vv_item *it = &b->it[i];
 		if (it->kind == 0)
-			vv_json_num(j, it->key, it->v);
+			data_json_add_num(j, it->key, it->v);
 		else if (it->kind == 1)
-			vv_json_nums(j, it->key, it->a, it->n);
+			data_json_add_nums(j, it->key, it->a, it->n);
 		else
-			vv_json_str(j, it->key, it->s);
+			data_json_add_str(j, it->key, it->s);
 	}
-	vv_json_str(j, "summary", b->summary);
-	vv_json_end(j, '}');
+	data_json_add_str(j, "summary", b->summary);
 }
 
 static int write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS],
 			 const int *nruns, const struct vv_bench *b, const struct vv_checks *ck,
-			 const struct vv_gate *g, const struct vv_table *paper, const struct vv_table *gate)
+			 const struct vv_gate *g, const struct vv_table *paper, const struct vv_table *gate,
+			 struct mpf_error *err)
 {
-	FILE *f = fopen(path, "w");
-	if (!f)
-		return -1;
-	struct vv_json j = { .f = f };
-	vv_json_begin(&j, NULL, '{');
-	vv_json_str(&j, "subset", vc[0].subset);
-	vv_json_begin(&j, "subset_detail", '{');
+	struct json_object *top = json_object_new_object(), *o, *x;
+	data_json_add_str(top, "subset", vc[0].subset);
+	o = data_json_add_object(top, "subset_detail");
 	for (int c = 0; c < nc; c++) {
-		vv_json_begin(&j, vc[c].name, '{');
-		vv_json_nums(&j, "radii", vc[c].radii, vc[c].nradii);
-		vv_json_num(&j, "t_end", vc[c].t_end);
-		vv_json_num(&j, "realisations", vc[c].realisations);
+		x = data_json_add_object(o, vc[c].name);
+		data_json_add_nums(x, "radii", vc[c].radii, vc[c].nradii);
+		data_json_add_num(x, "t_end", vc[c].t_end);
+		data_json_add_num(x, "realisations", vc[c].realisations);
 		if (!strcmp(vc[c].method, "oscillation"))
-			vv_json_nums(&j, "fit_window", (double[]){ vc[c].fit_t0, vc[c].fit_t1 }, 2);
-		vv_json_end(&j, '}');
+			data_json_add_nums(x, "fit_window", (double[]){ vc[c].fit_t0, vc[c].fit_t1 }, 2);
 	}
-	vv_json_end(&j, '}');
-	vv_json_begin(&j, "benchmarks", '{');
+	o = data_json_add_object(top, "benchmarks");
 	for (int c = 0; c < nc; c++)
-		write_bench(&j, &b[c], paper);
-	vv_json_end(&j, '}');
-	vv_json_begin(&j, "checks", '{');
+		write_bench(o, &b[c], paper);
+	o = data_json_add_object(top, "checks");
 	for (size_t i = 0; i < ck->n; i++) {
 		const struct vv_check *k = &ck->c[i];
-		vv_json_begin(&j, k->name, '{');
-		vv_json_bool(&j, "pass", k->pass);
-		vv_json_num(&j, "value", k->value);
-		vv_json_str(&j, "comparison", k->upper ? "value <= limit" : "value >= limit");
-		vv_json_num(&j, "limit", k->limit);
-		vv_json_num(&j, "spread", k->sd);
-		vv_json_str(&j, "reason", k->reason);
-		vv_json_end(&j, '}');
+		x = data_json_add_object(o, k->name);
+		data_json_add_bool(x, "pass", k->pass);
+		data_json_add_num(x, "value", k->value);
+		data_json_add_str(x, "comparison", k->upper ? "value <= limit" : "value >= limit");
+		data_json_add_num(x, "limit", k->limit);
+		data_json_add_num(x, "spread", k->sd);
+		data_json_add_str(x, "reason", k->reason);
 	}
-	vv_json_end(&j, '}');
-	vv_json_begin(&j, "gate", '{');
-	vv_json_begin(&j, "regression", '{');
-	vv_json_bool(&j, "pass", g->regression_pass);
-	vv_json_bool(&j, "enforced", g->regression_enforced);
-	vv_json_begin(&j, "failures", '[');
+	struct json_object *gj = data_json_add_object(top, "gate");
+	o = data_json_add_object(gj, "regression");
+	data_json_add_bool(o, "pass", g->regression_pass);
+	data_json_add_bool(o, "enforced", g->regression_enforced);
+	x = data_json_add_array(o, "failures");
 	for (int i = 0; i < g->nfail; i++)
-		vv_json_str(&j, NULL, g->failures[i]);
-	vv_json_end(&j, ']');
-	vv_json_end(&j, '}');
-	vv_json_begin(&j, "reproduction", '{');
-	vv_json_bool(&j, "pass", g->reproduction_pass);
-	vv_json_bool(&j, "enforced", g->reproduction_enforced);
-	vv_json_str(&j, "verdict", g->verdict);
-	vv_json_nums(&j, "band", (double[]){ vv_table_num(paper, "band", "sigma_min"),
-					     vv_table_num(paper, "band", "sigma_max") }, 2);
-	vv_json_num(&j, "max_over_min_limit", vv_table_num(paper, "band", "max_over_min"));
-	vv_json_str(&j, "benchmarks", vv_table_get(gate, "reproduction", "benchmarks"));
-	vv_json_begin(&j, "sigmas", '{');
+		data_json_add_str(x, NULL, g->failures[i]);
+	o = data_json_add_object(gj, "reproduction");
+	data_json_add_bool(o, "pass", g->reproduction_pass);
+	data_json_add_bool(o, "enforced", g->reproduction_enforced);
+	data_json_add_str(o, "verdict", g->verdict);
+	data_json_add_nums(o, "band", (double[]){ vv_table_num(paper, "band", "sigma_min"),
+						 vv_table_num(paper, "band", "sigma_max") }, 2);
+	data_json_add_num(o, "max_over_min_limit", vv_table_num(paper, "band", "max_over_min"));
+	data_json_add_str(o, "benchmarks", vv_table_get(gate, "reproduction", "benchmarks"));
+	x = data_json_add_object(o, "sigmas");
 	for (int c = 0; c < nc; c++)
-		vv_json_num(&j, b[c].name, b[c].sigma);
-	vv_json_end(&j, '}');
-	vv_json_begin(&j, "reasons", '[');
+		data_json_add_num(x, b[c].name, b[c].sigma);
+	x = data_json_add_array(o, "reasons");
 	for (int i = 0; i < g->nreason; i++)
-		vv_json_str(&j, NULL, g->reasons[i]);
-	vv_json_end(&j, ']');
-	vv_json_end(&j, '}');
-	vv_json_end(&j, '}');
-	vv_json_begin(&j, "runs", '{');
+		data_json_add_str(x, NULL, g->reasons[i]);
+	o = data_json_add_object(top, "runs");
 	for (int c = 0; c < nc; c++)
 		for (int r = 0; r < nruns[c]; r++) {
-			const struct vv_run *x = &runs[c][r];
+			const struct vv_run *u = &runs[c][r];
 			char key[160];
-			snprintf(key, sizeof key, "%s/%s", vc[c].name, x->variant);
-			vv_json_begin(&j, key, '{');
-			vv_json_str(&j, "status", !x->found ? "missing" : x->ok ? "ok" : "failed");
-			vv_json_num(&j, "wall_s", x->wall_s);
-			vv_json_num(&j, "particles", x->particles);
-			vv_json_num(&j, "fluid", x->fluid);
-			vv_json_num(&j, "steps", x->steps);
-			vv_json_num(&j, "t", x->t);
-			if (x->message[0])
-				vv_json_str(&j, "message", x->message);
-			vv_json_end(&j, '}');
+			snprintf(key, sizeof key, "%s/%s", vc[c].name, u->variant);
+			x = data_json_add_object(o, key);
+			data_json_add_str(x, "status", !u->found ? "missing" : u->ok ? "ok" : "failed");
+			data_json_add_num(x, "wall_s", u->wall_s);
+			data_json_add_num(x, "particles", u->particles);
+			data_json_add_num(x, "fluid", u->fluid);
+			data_json_add_num(x, "steps", u->steps);
+			data_json_add_num(x, "t", u->t);
+			if (u->message[0])
+				data_json_add_str(x, "message", u->message);
 		}
-	vv_json_end(&j, '}');
-	provenance(&j);
-	vv_json_end(&j, '}');
-	return fclose(f) ? -1 : 0;
+	provenance(top);
+	int st = data_json_write(path, top, err);
+	json_object_put(top);
+	return st;
 }
 
 static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
@@ -302,8 +285,8 @@ int main(int argc, char **argv)
 	struct vv_gate g;
 	if (vv_gate_apply(gate, paper, subset, b, nc, &ck, &g, &err))
 		goto fail;
-	if (write_results(out, vc, nc, runs, nruns, b, &ck, &g, paper, gate)) {
-		fprintf(stderr, "vv: cannot write %s: %s\n", out, strerror(errno));
+	if (write_results(out, vc, nc, runs, nruns, b, &ck, &g, paper, gate, &err)) {
+		fprintf(stderr, "vv: %s\n", err.msg);
 		goto done;
 	}
 	print_summary(vc, nc, runs, nruns, b, &ck, &g, paper);

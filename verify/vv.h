@@ -83,18 +83,6 @@ int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err);
 /* mkdir -p; 0 or -1 with errno */
 int vv_mkdirs(const char *path);
 
-/* A streaming JSON writer: NaN and Inf become null. */
-struct vv_json {
-	FILE *f;
-	int depth, first[16];
-};
-void vv_json_begin(struct vv_json *j, const char *key, char open);
-void vv_json_end(struct vv_json *j, char close);
-void vv_json_num(struct vv_json *j, const char *key, double v);
-void vv_json_str(struct vv_json *j, const char *key, const char *s);
-void vv_json_bool(struct vv_json *j, const char *key, int b);
-void vv_json_nums(struct vv_json *j, const char *key, const double *v, size_t n);
-
 /* --- results --- */
 /* Named values of a benchmark, kept in insertion order for results.json. */
 struct vv_item {

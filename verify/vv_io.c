@@ -1,4 +1,4 @@
-/* The judge's reading of run.json, writing results.json; the small containers of
+/* The judge's reading of run.json; the small containers of
    benchmark values and checks. The files are parsed by data/ (data.h). */
 #include <errno.h>
 #include <math.h>
@@ -35,79 +35,6 @@ int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err)
 	snprintf(r->message, sizeof r->message, "%s", d.message);
 	r->ok = !st && strcmp(d.status, "ok") == 0 && fabs(r->t - t_end) < 1e-6 * t_end;
 	return st;
-}
-
-/* --- JSON writer --- */
-static void json_key(struct vv_json *j, const char *key)
-{
-	if (!j->first[j->depth])
-		fputc(',', j->f);
-	j->first[j->depth] = 0;
-	fprintf(j->f, "\n%*s", 2 * j->depth, "");
-	if (key)
-		fprintf(j->f, "\"%s\": ", key);
-}
-
-void vv_json_begin(struct vv_json *j, const char *key, char open)
-{
-	if (j->depth >= 0 && (j->depth > 0 || key))
-		json_key(j, key);
-	fputc(open, j->f);
-	j->first[++j->depth] = 1;
-}
-
-void vv_json_end(struct vv_json *j, char close)
-{
-	j->depth--;
-	fprintf(j->f, "\n%*s%c", 2 * j->depth, "", close);
-	if (j->depth == 0)
-		fputc('\n', j->f);
-}
-
-static void json_value(FILE *f, double v)
-{
-	if (isfinite(v))
-		fprintf(f, "%.10g", v);
-	else
-		fputs("null", f);
-}
-
-void vv_json_num(struct vv_json *j, const char *key, double v)
-{
-	json_key(j, key);
-	json_value(j->f, v);
-}
-
-void vv_json_str(struct vv_json *j, const char *key, const char *s)
-{
-	json_key(j, key);
-	fputc('"', j->f);
-	for (; *s; s++)
-		if (*s == '"' || *s == '\\')
-			fprintf(j->f, "\\%c", *s);
-		else if ((unsigned char)*s < 0x20)
-			fprintf(j->f, "\\u%04x", *s);
-		else
-			fputc(*s, j->f);
-	fputc('"', j->f);
-}
-
-void vv_json_bool(struct vv_json *j, const char *key, int b)
-{
-	json_key(j, key);
-	fputs(b ? "true" : "false", j->f);
-}
-
-void vv_json_nums(struct vv_json *j, const char *key, const double *v, size_t n)
-{
-	json_key(j, key);
-	fputc('[', j->f);
-	for (size_t i = 0; i < n; i++) {
-		if (i)
-			fputs(", ", j->f);
-		json_value(j->f, v[i]);
-	}
-	fputc(']', j->f);
 }
 
 /* --- benchmark values and checks --- */
