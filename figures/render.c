@@ -29,6 +29,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "data.h"
+
 #define PROG "render"
 #define PI 3.14159265358979323846
 
@@ -75,190 +77,29 @@ static void *xmalloc(size_t n, size_t size)
     return p;
 }
 
-/* Copy s into a short printable form for messages. */
-static const char *printable(const char *s, char *buf, size_t cap)
-{
-    size_t i = 0;
-    for (; *s && i + 4 < cap; s++) {
-        unsigned char c = (unsigned char)*s;
-        buf[i++] = (c >= 32 && c < 127) ? (char)c : '?';
-        if (i >= 40) {
-            buf[i++] = '.';
-            buf[i++] = '.';
-            buf[i++] = '.';
-            break;
-        }
-    }
-    buf[i] = '\0';
-    return buf;
-}
-
 /* ------------------------------------------------------------------------ */
-/* the snapshot                                                              */
+/* the snapshot (read by data/snapshot.c)                                    */
 /* ------------------------------------------------------------------------ */
 
 typedef struct {
-    char *name;
+    const char *name;
     int ncomp;      /* components per point */
-    int is_vector;  /* from VECTORS / NORMALS */
-    double *v;      /* n * ncomp values */
+    int is_vector;  /* more than one component: shown by its magnitude */
+    const double *v;      /* n * ncomp values */
 } Field;
 
-typedef struct {
-    long n;
-    double *x, *y;
-    Field *f;
-    int nf, capf;
-    int has_time, has_step;
-    double time;
-    long step;
-} Snapshot;
-
-static Field *find_field(const Snapshot *s, const char *name)
+/* The field NAME of the snapshot into f; 0 if there is none. */
+static int get_field(const struct data_snap *s, const char *name, Field *f)
 {
-    for (int i = 0; i < s->nf; i++)
-        if (strcmp(s->f[i].name, name) == 0)
-            return &s->f[i];
-    return NULL;
-}
-
-/* ------------------------------------------------------------------------ */
-/* the VTK reader                                                            */
-/* ------------------------------------------------------------------------ */
-
-#define TOKMAX 256
-#define MAXPOINTS (1L << 28)
-
-typedef struct {
-    const char *path;
-    char *buf;
-    size_t len, pos;
-    long line;       /* line at pos */
-    long tokline;    /* line of the last token */
-    char tok[TOKMAX];
-} Lexer;
-
-static void perr(const Lexer *L, long line, const char *fmt, ...)
-{
-    va_list ap;
-    fprintf(stderr, PROG ": %s:%ld: ", L->path, line);
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputc('\n', stderr);
-    exit(1);
-}
-
-static void lex_open(Lexer *L, const char *path)
-{
-    memset(L, 0, sizeof *L);
-    L->path = path;
-    L->line = 1;
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        fail("%s: cannot open: %s", path, strerror(errno));
-    size_t cap = 1 << 16, len = 0;
-    char *buf = xmalloc(cap, 1);
-    for (;;) {
-        if (len == cap) {
-            if (cap > SIZE_MAX / 2)
-                fail("%s: file too large", path);
-            cap *= 2;
-            char *nb = realloc(buf, cap);
-            if (!nb)
-                fail("%s: out of memory reading file", path);
-            buf = nb;
+    for (int k = 0; k < s->nfield; k++)
+        if (strcmp(s->fname[k], name) == 0) {
+            f->name = s->fname[k];
+            f->ncomp = s->ncomp[k];
+            f->is_vector = s->ncomp[k] > 1;
+            f->v = s->f[k];
+            return 1;
         }
-        size_t got = fread(buf + len, 1, cap - len, fp);
-        len += got;
-        if (got == 0) {
-            if (ferror(fp))
-                fail("%s: read error: %s", path, strerror(errno));
-            break;
-        }
-    }
-    fclose(fp);
-    if (memchr(buf, '\0', len)) {
-        long line = 1;
-        for (size_t i = 0; i < len && buf[i]; i++)
-            line += buf[i] == '\n';
-        perr(L, line, "NUL byte in file (binary data? only ASCII VTK is read)");
-    }
-    L->buf = buf;
-    L->len = len;
-}
-
-/* Read one raw line (for the header); strips CR. Returns 0 at end of file. */
-static int lex_line(Lexer *L, char *out, size_t cap)
-{
-    if (L->pos >= L->len)
-        return 0;
-    size_t i = 0;
-    L->tokline = L->line;
-    while (L->pos < L->len && L->buf[L->pos] != '\n') {
-        char c = L->buf[L->pos++];
-        if (c != '\r' && i + 1 < cap)
-            out[i++] = c;
-    }
-    out[i] = '\0';
-    if (L->pos < L->len) {
-        L->pos++;
-        L->line++;
-    }
-    return 1;
-}
-
-static int is_space(char c)
-{
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' ||
-           c == '\v';
-}
-
-/* Next whitespace-separated token into L->tok. Returns 0 at end of file. */
-static int lex_next(Lexer *L)
-{
-    while (L->pos < L->len && is_space(L->buf[L->pos])) {
-        if (L->buf[L->pos] == '\n')
-            L->line++;
-        L->pos++;
-    }
-    if (L->pos >= L->len)
-        return 0;
-    L->tokline = L->line;
-    size_t i = 0;
-    while (L->pos < L->len && !is_space(L->buf[L->pos])) {
-        if (i + 1 >= TOKMAX)
-            perr(L, L->line, "token too long (more than %d characters)",
-                 TOKMAX - 1);
-        L->tok[i++] = L->buf[L->pos++];
-    }
-    L->tok[i] = '\0';
-    return 1;
-}
-
-static void lex_need(Lexer *L, const char *what)
-{
-    if (!lex_next(L))
-        perr(L, L->tokline, "unexpected end of file, expected %s", what);
-}
-
-/* Peek at the next token without consuming it. Returns 0 at end of file. */
-static int lex_peek(Lexer *L, char *out, long *line)
-{
-    size_t pos = L->pos;
-    long ln = L->line, tl = L->tokline;
-    char save[TOKMAX];
-    memcpy(save, L->tok, TOKMAX);
-    int ok = lex_next(L);
-    if (ok) {
-        memcpy(out, L->tok, TOKMAX);
-        *line = L->tokline;
-    }
-    L->pos = pos;
-    L->line = ln;
-    L->tokline = tl;
-    memcpy(L->tok, save, TOKMAX);
-    return ok;
+    return 0;
 }
 
 static int parse_double(const char *s, double *v)
@@ -283,315 +124,6 @@ static int parse_long(const char *s, long *v)
         return 0;
     *v = l;
     return 1;
-}
-
-static long lex_count(Lexer *L, const char *what, long maxval)
-{
-    char pb[64];
-    long v;
-    lex_need(L, what);
-    if (!parse_long(L->tok, &v) || v < 0)
-        perr(L, L->tokline, "expected %s (a non-negative integer), got '%s'",
-             what, printable(L->tok, pb, sizeof pb));
-    if (v > maxval)
-        perr(L, L->tokline, "%s = %ld is too large (at most %ld)", what, v,
-             maxval);
-    return v;
-}
-
-static void lex_datatype(Lexer *L, const char *section)
-{
-    static const char *const types[] = {
-        "bit", "unsigned_char", "char", "unsigned_short", "short",
-        "unsigned_int", "int", "unsigned_long", "long", "float", "double",
-        "vtkIdType", "vtktypeint64", "vtktypeint32", NULL};
-    char pb[64];
-    lex_need(L, "a data type");
-    for (int i = 0; types[i]; i++)
-        if (strcmp(L->tok, types[i]) == 0)
-            return;
-    perr(L, L->tokline, "unknown data type '%s' in %s",
-         printable(L->tok, pb, sizeof pb), section);
-}
-
-/* Read count numbers into dst (or just check them when dst is NULL).
- * Non-finite values are refused unless allow_nonfinite. */
-static void lex_values(Lexer *L, double *dst, size_t count, int allow_nonfinite,
-                       const char *section)
-{
-    char pb[64];
-    for (size_t i = 0; i < count; i++) {
-        double v;
-        if (!lex_next(L))
-            perr(L, L->tokline,
-                 "unexpected end of file in %s: read %zu of %zu values",
-                 section, i, count);
-        if (!parse_double(L->tok, &v))
-            perr(L, L->tokline, "bad number '%s' in %s (value %zu of %zu)",
-                 printable(L->tok, pb, sizeof pb), section, i + 1, count);
-        if (!allow_nonfinite && !isfinite(v))
-            perr(L, L->tokline, "non-finite value '%s' in %s",
-                 printable(L->tok, pb, sizeof pb), section);
-        if (dst)
-            dst[i] = v;
-    }
-}
-
-static void lex_ints(Lexer *L, size_t count, const char *section)
-{
-    char pb[64];
-    long v;
-    for (size_t i = 0; i < count; i++) {
-        if (!lex_next(L))
-            perr(L, L->tokline,
-                 "unexpected end of file in %s: read %zu of %zu integers",
-                 section, i, count);
-        if (!parse_long(L->tok, &v))
-            perr(L, L->tokline, "expected an integer in %s, got '%s'",
-                 section, printable(L->tok, pb, sizeof pb));
-    }
-}
-
-static void add_field(Snapshot *s, const Lexer *L, long line, const char *name,
-                      int ncomp, int is_vector, double *v)
-{
-    char pb[64];
-    if (find_field(s, name)) {
-        fprintf(stderr, PROG ": %s:%ld: warning: field '%s' repeated; "
-                        "keeping the first\n",
-                L->path, line, printable(name, pb, sizeof pb));
-        free(v);
-        return;
-    }
-    if (s->nf == s->capf) {
-        s->capf = s->capf ? 2 * s->capf : 8;
-        Field *nf = realloc(s->f, (size_t)s->capf * sizeof *nf);
-        if (!nf)
-            fail("out of memory");
-        s->f = nf;
-    }
-    Field *f = &s->f[s->nf++];
-    size_t len = strlen(name);
-    f->name = xmalloc(len + 1, 1);
-    memcpy(f->name, name, len + 1);
-    f->ncomp = ncomp;
-    f->is_vector = is_vector;
-    f->v = v;
-}
-
-/* Find "key=" in the title (at the start or after a blank) and parse a number */
-static int title_value(const char *title, const char *key, double *v)
-{
-    size_t k = strlen(key);
-    for (const char *p = title; (p = strstr(p, key)) != NULL; p++) {
-        if (p != title && !isspace((unsigned char)p[-1]))
-            continue;
-        char *end;
-        errno = 0;
-        double d = strtod(p + k, &end);
-        if (end != p + k && errno == 0 && isfinite(d)) {
-            *v = d;
-            return 1;
-        }
-    }
-    return 0;
-}
-
-static void read_vtk(const char *path, Snapshot *s)
-{
-    Lexer lex, *L = &lex;
-    char line[1024], pb[64], sect[TOKMAX + 32];
-    memset(s, 0, sizeof *s);
-    lex_open(L, path);
-
-    if (!lex_line(L, line, sizeof line))
-        perr(L, 1, "empty file (expected '# vtk DataFile Version ...')");
-    if (strncmp(line, "# vtk DataFile Version", 22) != 0)
-        perr(L, 1, "not a legacy VTK file (first line must start with "
-                   "'# vtk DataFile Version')");
-    if (!lex_line(L, line, sizeof line))
-        perr(L, 2, "unexpected end of file, expected the title line");
-    double d;
-    if (title_value(line, "t=", &d)) {
-        s->has_time = 1;
-        s->time = d;
-    }
-    if (title_value(line, "step=", &d) && fabs(d) < 1e15) {
-        s->has_step = 1;
-        s->step = (long)d;
-    }
-    lex_need(L, "ASCII or BINARY");
-    if (strcmp(L->tok, "BINARY") == 0)
-        perr(L, L->tokline, "binary VTK files are not supported (need ASCII)");
-    if (strcmp(L->tok, "ASCII") != 0)
-        perr(L, L->tokline, "expected ASCII, got '%s'",
-             printable(L->tok, pb, sizeof pb));
-
-    int have_dataset = 0;
-    long npts = -1;        /* points read */
-    int mode = 0;          /* 0 none, 1 POINT_DATA, 2 CELL_DATA */
-    long ncell_data = 0;
-
-    while (lex_next(L)) {
-        long kwline = L->tokline;
-        char kw[TOKMAX];
-        memcpy(kw, L->tok, TOKMAX);
-
-        if (strcmp(kw, "DATASET") == 0) {
-            lex_need(L, "a dataset type");
-            if (strcmp(L->tok, "POLYDATA") != 0 &&
-                strcmp(L->tok, "UNSTRUCTURED_GRID") != 0)
-                perr(L, L->tokline,
-                     "unsupported dataset type '%s' (need POLYDATA)",
-                     printable(L->tok, pb, sizeof pb));
-            have_dataset = 1;
-        } else if (strcmp(kw, "POINTS") == 0) {
-            if (!have_dataset)
-                perr(L, kwline, "POINTS before DATASET");
-            if (npts >= 0)
-                perr(L, kwline, "second POINTS section");
-            long n = lex_count(L, "the number of points", MAXPOINTS);
-            lex_datatype(L, "POINTS");
-            double *p = xmalloc((size_t)n * 3, sizeof *p);
-            lex_values(L, p, (size_t)n * 3, 0, "POINTS");
-            s->x = xmalloc((size_t)n, sizeof *s->x);
-            s->y = xmalloc((size_t)n, sizeof *s->y);
-            for (long i = 0; i < n; i++) {
-                s->x[i] = p[3 * i];
-                s->y[i] = p[3 * i + 1];
-            }
-            free(p);
-            npts = s->n = n;
-        } else if (strcmp(kw, "VERTICES") == 0 || strcmp(kw, "LINES") == 0 ||
-                   strcmp(kw, "POLYGONS") == 0 ||
-                   strcmp(kw, "TRIANGLE_STRIPS") == 0 ||
-                   strcmp(kw, "CELLS") == 0) {
-            if (npts < 0)
-                perr(L, kwline, "%s before POINTS", kw);
-            long nc = lex_count(L, "the number of cells", LONG_MAX / 2);
-            long size = lex_count(L, "the cell list size", LONG_MAX / 2);
-            /* every cell is "k id1 .. idk": check the structure and ids */
-            long used = 0;
-            for (long c = 0; c < nc; c++) {
-                long k, id;
-                if (used >= size)
-                    perr(L, L->tokline, "%s: cell list size %ld too small "
-                                        "for %ld cells", kw, size, nc);
-                lex_need(L, "a cell size");
-                if (!parse_long(L->tok, &k) || k < 0 || k > size - used - 1)
-                    perr(L, L->tokline, "%s: bad cell size '%s' (cell %ld)",
-                         kw, printable(L->tok, pb, sizeof pb), c + 1);
-                for (long j = 0; j < k; j++) {
-                    lex_need(L, "a point index");
-                    if (!parse_long(L->tok, &id) || id < 0 || id >= npts)
-                        perr(L, L->tokline,
-                             "%s: bad point index '%s' (cell %ld; %ld points)",
-                             kw, printable(L->tok, pb, sizeof pb), c + 1, npts);
-                }
-                used += k + 1;
-            }
-            if (used != size)
-                perr(L, L->tokline, "%s: cell list has %ld entries, header "
-                                    "says %ld", kw, used, size);
-        } else if (strcmp(kw, "CELL_TYPES") == 0) {
-            long n = lex_count(L, "the number of cells", LONG_MAX / 2);
-            lex_ints(L, (size_t)n, "CELL_TYPES");
-        } else if (strcmp(kw, "POINT_DATA") == 0) {
-            if (npts < 0)
-                perr(L, kwline, "POINT_DATA before POINTS");
-            long n = lex_count(L, "the number of points", MAXPOINTS);
-            if (n != npts)
-                perr(L, L->tokline, "POINT_DATA %ld does not match POINTS %ld",
-                     n, npts);
-            mode = 1;
-        } else if (strcmp(kw, "CELL_DATA") == 0) {
-            ncell_data = lex_count(L, "the number of cells", MAXPOINTS);
-            mode = 2;
-        } else if (strcmp(kw, "SCALARS") == 0 || strcmp(kw, "VECTORS") == 0 ||
-                   strcmp(kw, "NORMALS") == 0 || strcmp(kw, "TENSORS") == 0 ||
-                   strcmp(kw, "TEXTURE_COORDINATES") == 0 ||
-                   strcmp(kw, "COLOR_SCALARS") == 0) {
-            if (mode == 0)
-                perr(L, kwline, "%s outside POINT_DATA / CELL_DATA", kw);
-            char name[TOKMAX], peek[TOKMAX];
-            long pl;
-            lex_need(L, "a field name");
-            memcpy(name, L->tok, TOKMAX);
-            snprintf(sect, sizeof sect, "%s %s", kw,
-                     printable(name, pb, sizeof pb));
-            long ncomp = 1;
-            if (strcmp(kw, "SCALARS") == 0) {
-                lex_datatype(L, sect);
-                /* optional component count, on the same line */
-                if (lex_peek(L, peek, &pl) && pl == kwline) {
-                    ncomp = lex_count(L, "the number of components", 4);
-                    if (ncomp < 1)
-                        perr(L, L->tokline, "%s: zero components", sect);
-                }
-                if (lex_peek(L, peek, &pl) && strcmp(peek, "LOOKUP_TABLE") == 0) {
-                    lex_next(L);
-                    lex_need(L, "a lookup table name");
-                }
-            } else if (strcmp(kw, "TEXTURE_COORDINATES") == 0) {
-                ncomp = lex_count(L, "the dimension", 3);
-                lex_datatype(L, sect);
-            } else if (strcmp(kw, "COLOR_SCALARS") == 0) {
-                ncomp = lex_count(L, "the number of values", 4);
-            } else {
-                lex_datatype(L, sect);
-                ncomp = strcmp(kw, "TENSORS") == 0 ? 9 : 3;
-            }
-            long ntup = mode == 1 ? npts : ncell_data;
-            size_t count = (size_t)ntup * (size_t)ncomp;
-            int keep = mode == 1 && (strcmp(kw, "SCALARS") == 0 ||
-                                     strcmp(kw, "VECTORS") == 0 ||
-                                     strcmp(kw, "NORMALS") == 0);
-            double *v = keep ? xmalloc(count, sizeof *v) : NULL;
-            lex_values(L, v, count, 1, sect);
-            if (keep)
-                add_field(s, L, kwline, name, (int)ncomp,
-                          strcmp(kw, "SCALARS") != 0, v);
-        } else if (strcmp(kw, "LOOKUP_TABLE") == 0) {
-            lex_need(L, "a lookup table name");
-            long n = lex_count(L, "the table size", 1L << 24);
-            lex_values(L, NULL, (size_t)n * 4, 0, "LOOKUP_TABLE");
-        } else if (strcmp(kw, "FIELD") == 0) {
-            if (mode == 0)
-                perr(L, kwline, "FIELD outside POINT_DATA / CELL_DATA");
-            lex_need(L, "a field data name");
-            long na = lex_count(L, "the number of arrays", 1L << 16);
-            for (long a = 0; a < na; a++) {
-                char name[TOKMAX];
-                lex_need(L, "an array name");
-                long al = L->tokline;
-                memcpy(name, L->tok, TOKMAX);
-                snprintf(sect, sizeof sect, "FIELD array %s",
-                         printable(name, pb, sizeof pb));
-                long nc = lex_count(L, "the number of components", 1L << 16);
-                long nt = lex_count(L, "the number of tuples", MAXPOINTS);
-                lex_datatype(L, sect);
-                if (nc < 1)
-                    perr(L, al, "%s: zero components", sect);
-                size_t count = (size_t)nc * (size_t)nt;
-                int keep = mode == 1 && nt == npts;
-                double *v = keep ? xmalloc(count, sizeof *v) : NULL;
-                lex_values(L, v, count, 1, sect);
-                if (keep)
-                    add_field(s, L, al, name, (int)nc, 0, v);
-            }
-        } else {
-            perr(L, kwline, "unexpected '%s' (not a VTK keyword this reader "
-                            "knows, or too many values in the previous "
-                            "section)", printable(kw, pb, sizeof pb));
-        }
-    }
-    if (!have_dataset)
-        perr(L, L->line, "no DATASET in file");
-    if (npts < 0)
-        perr(L, L->line, "no POINTS in file");
-    if (npts == 0)
-        perr(L, L->line, "the file has no points");
-    free(L->buf);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -1275,31 +807,34 @@ int main(int argc, char **argv)
     Opts o;
     parse_args(argc, argv, &o);
 
-    Snapshot s;
-    read_vtk(o.in, &s);
-    const long n = s.n;
+    struct data_snap s;
+    struct mpf_error rerr = {0};
+    if (data_snap_read(o.in, &s, &rerr))
+        fail("%s", rerr.msg);
+    const long n = (long)s.n;
 
     /* ---- what to colour by ---- */
-    const Field *ftype = find_field(&s, "type");
+    Field ftype_, fval_, fvel_;
+    const Field *ftype = get_field(&s, "type", &ftype_) ? &ftype_ : NULL;
     int by_type = strcmp(o.field, "type") == 0;
     if (by_type && !ftype)
         fprintf(stderr, PROG ": %s: warning: no 'type' field; all particles "
                         "drawn as fluid\n", o.in);
     const Field *fval = NULL;
     if (!by_type) {
-        fval = find_field(&s, o.field);
+        fval = get_field(&s, o.field, &fval_) ? &fval_ : NULL;
         if (!fval) {
             fprintf(stderr, PROG ": %s: no field '%s'; the file has:", o.in,
                     o.field);
-            for (int i = 0; i < s.nf; i++)
-                fprintf(stderr, " %s", s.f[i].name);
-            fprintf(stderr, s.nf ? "\n" : " no point fields\n");
+            for (int i = 0; i < s.nfield; i++)
+                fprintf(stderr, " %s", s.fname[i]);
+            fprintf(stderr, s.nfield ? "\n" : " no point fields\n");
             return 1;
         }
     }
     const Field *fvel = NULL;
     if (o.vscale > 0) {
-        fvel = find_field(&s, "velocity");
+        fvel = get_field(&s, "velocity", &fvel_) ? &fvel_ : NULL;
         if (!fvel || fvel->ncomp < 2)
             fail("%s: --vectors needs a VECTORS velocity field", o.in);
     }
@@ -1404,7 +939,7 @@ int main(int argc, char **argv)
     double tick_val[16];
     int nticks = 0, barw = 16, ticklen = 5;
     double tick_step = 1;
-    char fname_lab[TOKMAX + 8];
+    char fname_lab[48];
     int right = pad;
     if (fval) {
         tick_step = nice((hi - lo) / 5);
@@ -1625,9 +1160,9 @@ int main(int argc, char **argv)
         draw_text(&im, plot_x + len + 8, y, lab, BLACK);
     }
     /* time, bottom right */
-    if (s.has_time) {
+    if (isfinite(s.t)) {
         char lab[64];
-        snprintf(lab, sizeof lab, "t=%g", s.time);
+        snprintf(lab, sizeof lab, "t=%g", s.t);
         draw_text(&im, plot_x + pw - text_width(lab), plot_y + ph + pad, lab,
                   BLACK);
     }
@@ -1664,12 +1199,6 @@ int main(int argc, char **argv)
     free(im.px);
     free(val);
     free(is_wall);
-    for (int i = 0; i < s.nf; i++) {
-        free(s.f[i].name);
-        free(s.f[i].v);
-    }
-    free(s.f);
-    free(s.x);
-    free(s.y);
+    data_snap_free(&s);
     return rc;
 }

@@ -8,16 +8,25 @@
 #   - a passing gate: page one says REPRODUCED and PASS; an optional study.tex is included
 #   - no results.json, and a malformed one: the report still builds and says so
 # Prints "ok - ..." / "not ok - ..." per check; exits 1 if any failed. About 15 s.
+# KEEP=1 keeps the folder; REPORT_CHECK_DIR=DIR uses (and keeps) a fixed one.
 if [ $# -ne 1 ]; then
 	echo "usage: $0 BUILD_DIR" >&2
 	exit 2
 fi
 B=$1
 src=$(cd "$(dirname "$0")/.." && pwd)
-tmp=$(mktemp -d 2> /dev/null) || {
-	tmp=${TMPDIR:-/tmp}/report_check.$$
-	mkdir "$tmp" || exit 1
-}
+# REPORT_CHECK_DIR=DIR works in DIR (emptied first) and keeps it: the same paths in
+# every run, so that two builds' outputs can be compared byte for byte
+if [ -n "$REPORT_CHECK_DIR" ]; then
+	tmp=$REPORT_CHECK_DIR
+	rm -rf "$tmp" && mkdir -p "$tmp" || exit 1
+	KEEP=1
+else
+	tmp=$(mktemp -d 2> /dev/null) || {
+		tmp=${TMPDIR:-/tmp}/report_check.$$
+		mkdir "$tmp" || exit 1
+	}
+fi
 # KEEP=1 keeps the temporary folder for a look
 if [ -n "$KEEP" ]; then echo "# keeping $tmp"; else trap 'rm -rf "$tmp"' EXIT; fi
 trap 'exit 1' HUP INT TERM
