@@ -55,7 +55,7 @@ $(B)/vv: $(B)/verify/vv.o $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
 
 # --- the off-screen renderer ---------------------------------------------------
 $(B)/figures/%.o: CFLAGS += $(shell pkg-config --cflags osmesa libpng 2>/dev/null)
-$(B)/render: $(B)/figures/render.o $(B)/libdata.a $(B)/libsolver.a
+$(B)/render: $(B)/figures/render.o $(B)/figures/render_io.o $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(CFLAGS) -o $@ $^ $(shell pkg-config --libs osmesa libpng 2>/dev/null) $(LDLIBS) $(DATA_LIBS)
 
 $(B)/%.o: %.c $(B)/.deps

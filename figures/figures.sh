@@ -2,7 +2,8 @@
 # figures.sh BUILD_DIR OUT_DIR - every figure of the report, from data files only.
 #   BUILD_DIR/report-values  extracts what the plots need from OUT_DIR/results.json and
 #                            OUT_DIR/runs/ into OUT_DIR/figures/data/ (and picks the runs)
-#   BUILD_DIR/render         particle pictures (PNG) of the VTK snapshots
+#   BUILD_DIR/render         particle pictures (PNG) of the VTK snapshots, framed with
+#                            axes, labels, colour bar and title by gnuplot (frame.gp)
 #   gnuplot figures/*.gp     plots, each as PNG and PDF
 # Writes OUT_DIR/figures/*.png, *.pdf and figures.tex (which panels exist, and a note
 # for each figure that could not be made, shown in the report in its place). Missing
@@ -42,18 +43,35 @@ fig2_snaps='' fig2_view='' fig2_period='' fig2_period_source='' fig7_snaps=''
 [ -f "$D/select.sh" ] && . "$D/select.sh"
 
 # --- particle pictures --------------------------------------------------------
-render() { # render NAME IN.vtk [options]: OUT/figures/NAME.png
+render() { # render NAME IN.vtk [--title TEXT] [options]: OUT/figures/NAME.png
+	# build/render draws the particles (DATA/NAME.pic.png) and says where they are
+	# (DATA/NAME.frame.gp); gnuplot's frame.gp draws the axes and labels around them
 	r_name=$1
 	r_in=$2
 	shift 2
+	r_title=
+	if [ "$1" = --title ]; then
+		r_title=$(printf '%s' "$2" | sed "s/'/''/g")
+		shift 2
+	fi
 	if [ ! -x "$B/render" ]; then
 		note "$r_name" "the renderer $B/render is missing"
 		return 1
 	fi
-	if "$B/render" "$r_in" "$F/$r_name.png" "$@" 2>> "$log"; then
+	if ! command -v gnuplot > /dev/null; then
+		note "$r_name" "gnuplot is not installed"
+		return 1
+	fi
+	if ! "$B/render" "$r_in" "$D/$r_name.pic.png" --frame "$D/$r_name.frame.gp" "$@" 2>> "$log"; then
+		note "$r_name" "render failed on $(basename "$r_in"), see figures.log"
+		return 1
+	fi
+	if gnuplot -e "frame='$D/$r_name.frame.gp'; out='$F/$r_name'; title='$r_title'" \
+		"$here/frame.gp" >> "$log" 2>&1; then
 		made=$((made + 1))
 	else
-		note "$r_name" "render failed on $(basename "$r_in"), see figures.log"
+		rm -f "$F/$r_name.png"
+		note "$r_name" "gnuplot failed on figures/frame.gp for $(basename "$r_in"), see figures.log"
 		return 1
 	fi
 }
@@ -89,18 +107,20 @@ panels() {
 	[ -n "$body" ] && printf '\\newcommand\\%s{%%\n%s}\n' "$macro" "$body" >> "$tex"
 }
 
+# --size is the picture's width; frame.gp adds 120 pixels of axes (246 with a colour
+# bar), so the framed PNGs are as wide as the renderer's own frames were (900, 500,
+# 800, 560 pixels)
 if [ -n "$drop_dir" ] && [ -f "$D/fig1.vtk" ] && [ -n "$fig1_scale" ]; then
 	# shellcheck disable=SC2086  # fig1_view is four numbers
-	render fig1_velocity "$D/fig1.vtk" --vectors "$fig1_scale" --view $fig1_view \
-		--radius "$fig1_radius" --size 900 \
-		--title "initial velocity u = (x, -y) x 1/s; arrows $fig1_scale m per m/s"
+	render fig1_velocity "$D/fig1.vtk" --title "initial velocity u = (x, -y) x 1/s; arrows $fig1_scale m per m/s" \
+		--vectors "$fig1_scale" --view $fig1_view --radius "$fig1_radius" --size 780
 else
 	note fig1_velocity "no droplet-oscillation initial.vtk with a velocity field in $O/runs"
 fi
 
 if [ -n "$fig2_snaps" ]; then
 	# shellcheck disable=SC2086  # a list of paths without blanks
-	panels fig2 FigTwoGrid 0.32 3 500 "--view $fig2_view" $fig2_snaps
+	panels fig2 FigTwoGrid 0.32 3 380 "--view $fig2_view" $fig2_snaps
 	# shellcheck disable=SC2086
 	n2=$(echo $fig2_snaps | wc -w)
 	printf '\\newcommand\\FigTwoPeriod{%s}\\newcommand\\FigTwoN{%s}\\newcommand\\FigTwoSource{%s}\n' \
@@ -110,22 +130,21 @@ else
 fi
 
 if [ -n "$press_dir" ] && [ -f "$press_dir/final.vtk" ]; then
-	render fig5_surface_energy "$press_dir/final.vtk" --field e_s --size 800 \
-		--title "surface energy per particle e_s [J/m], $(basename "$press_dir")"
+	render fig5_surface_energy "$press_dir/final.vtk" \
+		--title "surface energy per particle e_s [J/m], $(basename "$press_dir")" --field e_s --size 554
 else
 	note fig5_surface_energy "no capillary-pressure final.vtk in $O/runs"
 fi
 
 if [ -n "$rise_dir" ] && [ -f "$rise_dir/initial.vtk" ]; then
-	render fig6_rise_initial "$rise_dir/initial.vtk" --size 560 \
-		--title "fluid (blue), walls (red)"
+	render fig6_rise_initial "$rise_dir/initial.vtk" --title "fluid (blue), walls (red)" --size 440
 else
 	note fig6_rise_initial "no capillary-rise initial.vtk in $O/runs"
 fi
 
 if [ -n "$fig7_snaps" ]; then
 	# shellcheck disable=SC2086
-	panels fig7 FigSevenGrid 0.16 6 500 "" $fig7_snaps
+	panels fig7 FigSevenGrid 0.16 6 380 "" $fig7_snaps
 else
 	note fig7 "no capillary-rise snapshots in $O/runs"
 fi

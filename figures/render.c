@@ -1,92 +1,34 @@
 /*
  * render.c - off-screen renderer of 2D particle snapshots.
  *
- * Reads a legacy VTK ASCII file (POLYDATA, as written by the solver), draws
- * every particle as a filled disk with OSMesa (legacy GL 1.x, orthographic
- * projection) into an RGBA buffer, adds a scale bar, the snapshot time, an
- * optional title and, when a scalar field is shown, a colour bar, and writes
- * the result as an 8-bit RGB PNG with libpng.  The output depends only on the
- * input and the options: no time stamp or other varying chunk is written.
- *
- * Text uses a small bitmap font defined below (5x7 cell plus 2 rows of
- * descender), blitted into the buffer at twice its size.
+ * Reads a snapshot (legacy VTK, through data/snapshot.c), draws every particle
+ * as a filled disk with OSMesa (legacy GL 1.x, orthographic projection) into an
+ * RGBA buffer of exactly the view box, optionally with velocity arrows, and
+ * writes it as an 8-bit RGB PNG with libpng. Axes, labels, the colour bar and
+ * the title are gnuplot's (figures/frame.gp): --frame writes the view box, the
+ * colour range and the colour map for it. The output depends only on the input
+ * and the options: no time stamp or other varying chunk is written.
  *
  * Run `render --help` for the command line.
  */
+
 #include <GL/gl.h>
 #include <GL/osmesa.h>
-#include <png.h>
 
-#include <ctype.h>
-#include <errno.h>
-#include <float.h>
-#include <limits.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "data.h"
+#include "render.h"
 
-#define PROG "render"
 #define PI 3.14159265358979323846
-
-/* ------------------------------------------------------------------------ */
-/* errors                                                                    */
-/* ------------------------------------------------------------------------ */
-
-/* The output file, removed if we fail after having started writing it. */
-static const char *g_out_partial = NULL;
-
-static void fail(const char *fmt, ...)
-{
-    va_list ap;
-    fprintf(stderr, PROG ": ");
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputc('\n', stderr);
-    if (g_out_partial)
-        remove(g_out_partial);
-    exit(1);
-}
-
-static void usage_error(const char *fmt, ...)
-{
-    va_list ap;
-    fprintf(stderr, PROG ": ");
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fprintf(stderr, "\nTry '" PROG " --help'.\n");
-    exit(2);
-}
-
-static void *xmalloc(size_t n, size_t size)
-{
-    if (n == 0)
-        n = 1;
-    if (size != 0 && n > SIZE_MAX / size)
-        fail("out of memory (%zu x %zu bytes)", n, size);
-    void *p = malloc(n * size);
-    if (!p)
-        fail("out of memory (%zu x %zu bytes)", n, size);
-    return p;
-}
 
 /* ------------------------------------------------------------------------ */
 /* the snapshot (read by data/snapshot.c)                                    */
 /* ------------------------------------------------------------------------ */
 
-typedef struct {
-    const char *name;
-    int ncomp;      /* components per point */
-    int is_vector;  /* more than one component: shown by its magnitude */
-    const double *v;      /* n * ncomp values */
-} Field;
+
 
 /* The field NAME of the snapshot into f; 0 if there is none. */
 static int get_field(const struct data_snap *s, const char *name, Field *f)
@@ -100,30 +42,6 @@ static int get_field(const struct data_snap *s, const char *name, Field *f)
             return 1;
         }
     return 0;
-}
-
-static int parse_double(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    double d = strtod(s, &end);
-    if (end == s || *end != '\0')
-        return 0;
-    if (errno == ERANGE && (d == HUGE_VAL || d == -HUGE_VAL))
-        return 0;
-    *v = d;
-    return 1;
-}
-
-static int parse_long(const char *s, long *v)
-{
-    char *end;
-    errno = 0;
-    long l = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || errno == ERANGE)
-        return 0;
-    *v = l;
-    return 1;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -163,9 +81,9 @@ static double median_nn(const double *x, const double *y, long n)
         c *= 1.5;
     }
     size_t ncell = (size_t)nx * (size_t)ny;
-    long *start = xmalloc(ncell + 1, sizeof *start);
-    long *cellof = xmalloc((size_t)n, sizeof *cellof);
-    long *order = xmalloc((size_t)n, sizeof *order);
+    long *start = render_xmalloc(ncell + 1, sizeof *start);
+    long *cellof = render_xmalloc((size_t)n, sizeof *cellof);
+    long *order = render_xmalloc((size_t)n, sizeof *order);
     memset(start, 0, (ncell + 1) * sizeof *start);
     for (long i = 0; i < n; i++) {
         long cx = (long)((x[i] - x0) / c), cy = (long)((y[i] - y0) / c);
@@ -177,13 +95,13 @@ static double median_nn(const double *x, const double *y, long n)
     for (size_t k = 0; k < ncell; k++)
         start[k + 1] += start[k];
     {
-        long *fill = xmalloc(ncell, sizeof *fill);
+        long *fill = render_xmalloc(ncell, sizeof *fill);
         memcpy(fill, start, ncell * sizeof *fill);
         for (long i = 0; i < n; i++)
             order[fill[cellof[i]]++] = i;
         free(fill);
     }
-    double *dist = xmalloc((size_t)n, sizeof *dist);
+    double *dist = render_xmalloc((size_t)n, sizeof *dist);
     long m = 0;
     long rmax = nx > ny ? nx : ny;
     for (long i = 0; i < n; i++) {
@@ -228,190 +146,20 @@ static double median_nn(const double *x, const double *y, long n)
 }
 
 /* ------------------------------------------------------------------------ */
-/* bitmap font: 5 columns x 9 rows (rows 0-6 above the baseline, 7-8 below)  */
-/* missing rows are blank                                                    */
+/* the image: RGBA, rows bottom-up as GL leaves them                         */
 /* ------------------------------------------------------------------------ */
 
-#define FW 5
-#define FH 9
-#define FSCALE 2
-#define FADV ((FW + 1) * FSCALE)   /* advance per character, pixels */
-#define FLINE (FH * FSCALE)        /* text cell height, pixels */
-#define FCAP (7 * FSCALE)          /* cap height, pixels */
 
-static const char *const FONT[95][FH] = {
-    [' ' - 32] = {NULL},
-    ['!' - 32] = {"..#..", "..#..", "..#..", "..#..", "..#..", ".....", "..#.."},
-    ['"' - 32] = {".#.#.", ".#.#.", ".#.#."},
-    ['#' - 32] = {".#.#.", ".#.#.", "#####", ".#.#.", "#####", ".#.#.", ".#.#."},
-    ['$' - 32] = {"..#..", ".####", "#.#..", ".###.", "..#.#", "####.", "..#.."},
-    ['%' - 32] = {"##...", "##..#", "...#.", "..#..", ".#...", "#..##", "...##"},
-    ['&' - 32] = {".##..", "#..#.", "#.#..", ".#...", "#.#.#", "#..#.", ".##.#"},
-    ['\'' - 32] = {"..#..", "..#..", ".#..."},
-    ['(' - 32] = {"...#.", "..#..", ".#...", ".#...", ".#...", "..#..", "...#."},
-    [')' - 32] = {".#...", "..#..", "...#.", "...#.", "...#.", "..#..", ".#..."},
-    ['*' - 32] = {".....", "..#..", "#.#.#", ".###.", "#.#.#", "..#..", "....."},
-    ['+' - 32] = {".....", "..#..", "..#..", "#####", "..#..", "..#..", "....."},
-    [',' - 32] = {".....", ".....", ".....", ".....", ".....", ".##..", "..#..", ".#..."},
-    ['-' - 32] = {".....", ".....", ".....", "#####", ".....", ".....", "....."},
-    ['.' - 32] = {".....", ".....", ".....", ".....", ".....", ".##..", ".##.."},
-    ['/' - 32] = {"....#", "....#", "...#.", "..#..", ".#...", "#....", "#...."},
-    ['0' - 32] = {".###.", "#...#", "#..##", "#.#.#", "##..#", "#...#", ".###."},
-    ['1' - 32] = {"..#..", ".##..", "..#..", "..#..", "..#..", "..#..", ".###."},
-    ['2' - 32] = {".###.", "#...#", "....#", "...#.", "..#..", ".#...", "#####"},
-    ['3' - 32] = {"#####", "...#.", "..#..", "...#.", "....#", "#...#", ".###."},
-    ['4' - 32] = {"...#.", "..##.", ".#.#.", "#..#.", "#####", "...#.", "...#."},
-    ['5' - 32] = {"#####", "#....", "####.", "....#", "....#", "#...#", ".###."},
-    ['6' - 32] = {"..##.", ".#...", "#....", "####.", "#...#", "#...#", ".###."},
-    ['7' - 32] = {"#####", "....#", "...#.", "..#..", ".#...", ".#...", ".#..."},
-    ['8' - 32] = {".###.", "#...#", "#...#", ".###.", "#...#", "#...#", ".###."},
-    ['9' - 32] = {".###.", "#...#", "#...#", ".####", "....#", "...#.", ".##.."},
-    [':' - 32] = {".....", ".##..", ".##..", ".....", ".##..", ".##..", "....."},
-    [';' - 32] = {".....", ".##..", ".##..", ".....", ".##..", "..#..", ".#..."},
-    ['<' - 32] = {"...#.", "..#..", ".#...", "#....", ".#...", "..#..", "...#."},
-    ['=' - 32] = {".....", ".....", "#####", ".....", "#####", ".....", "....."},
-    ['>' - 32] = {".#...", "..#..", "...#.", "....#", "...#.", "..#..", ".#..."},
-    ['?' - 32] = {".###.", "#...#", "....#", "...#.", "..#..", ".....", "..#.."},
-    ['@' - 32] = {".###.", "#...#", "....#", ".##.#", "#.#.#", "#.#.#", ".###."},
-    ['A' - 32] = {".###.", "#...#", "#...#", "#####", "#...#", "#...#", "#...#"},
-    ['B' - 32] = {"####.", "#...#", "#...#", "####.", "#...#", "#...#", "####."},
-    ['C' - 32] = {".###.", "#...#", "#....", "#....", "#....", "#...#", ".###."},
-    ['D' - 32] = {"###..", "#..#.", "#...#", "#...#", "#...#", "#..#.", "###.."},
-    ['E' - 32] = {"#####", "#....", "#....", "####.", "#....", "#....", "#####"},
-    ['F' - 32] = {"#####", "#....", "#....", "####.", "#....", "#....", "#...."},
-    ['G' - 32] = {".###.", "#...#", "#....", "#.###", "#...#", "#...#", ".####"},
-    ['H' - 32] = {"#...#", "#...#", "#...#", "#####", "#...#", "#...#", "#...#"},
-    ['I' - 32] = {".###.", "..#..", "..#..", "..#..", "..#..", "..#..", ".###."},
-    ['J' - 32] = {"..###", "...#.", "...#.", "...#.", "...#.", "#..#.", ".##.."},
-    ['K' - 32] = {"#...#", "#..#.", "#.#..", "##...", "#.#..", "#..#.", "#...#"},
-    ['L' - 32] = {"#....", "#....", "#....", "#....", "#....", "#....", "#####"},
-    ['M' - 32] = {"#...#", "##.##", "#.#.#", "#.#.#", "#...#", "#...#", "#...#"},
-    ['N' - 32] = {"#...#", "#...#", "##..#", "#.#.#", "#..##", "#...#", "#...#"},
-    ['O' - 32] = {".###.", "#...#", "#...#", "#...#", "#...#", "#...#", ".###."},
-    ['P' - 32] = {"####.", "#...#", "#...#", "####.", "#....", "#....", "#...."},
-    ['Q' - 32] = {".###.", "#...#", "#...#", "#...#", "#.#.#", "#..#.", ".##.#"},
-    ['R' - 32] = {"####.", "#...#", "#...#", "####.", "#.#..", "#..#.", "#...#"},
-    ['S' - 32] = {".####", "#....", "#....", ".###.", "....#", "....#", "####."},
-    ['T' - 32] = {"#####", "..#..", "..#..", "..#..", "..#..", "..#..", "..#.."},
-    ['U' - 32] = {"#...#", "#...#", "#...#", "#...#", "#...#", "#...#", ".###."},
-    ['V' - 32] = {"#...#", "#...#", "#...#", "#...#", "#...#", ".#.#.", "..#.."},
-    ['W' - 32] = {"#...#", "#...#", "#...#", "#.#.#", "#.#.#", "#.#.#", ".#.#."},
-    ['X' - 32] = {"#...#", "#...#", ".#.#.", "..#..", ".#.#.", "#...#", "#...#"},
-    ['Y' - 32] = {"#...#", "#...#", ".#.#.", "..#..", "..#..", "..#..", "..#.."},
-    ['Z' - 32] = {"#####", "....#", "...#.", "..#..", ".#...", "#....", "#####"},
-    ['[' - 32] = {".###.", ".#...", ".#...", ".#...", ".#...", ".#...", ".###."},
-    ['\\' - 32] = {"#....", "#....", ".#...", "..#..", "...#.", "....#", "....#"},
-    [']' - 32] = {".###.", "...#.", "...#.", "...#.", "...#.", "...#.", ".###."},
-    ['^' - 32] = {"..#..", ".#.#.", "#...#"},
-    ['_' - 32] = {".....", ".....", ".....", ".....", ".....", ".....", ".....", "#####"},
-    ['`' - 32] = {".#...", "..#.."},
-    ['a' - 32] = {".....", ".....", ".###.", "....#", ".####", "#...#", ".####"},
-    ['b' - 32] = {"#....", "#....", "#.##.", "##..#", "#...#", "#...#", "####."},
-    ['c' - 32] = {".....", ".....", ".###.", "#....", "#....", "#...#", ".###."},
-    ['d' - 32] = {"....#", "....#", ".##.#", "#..##", "#...#", "#...#", ".####"},
-    ['e' - 32] = {".....", ".....", ".###.", "#...#", "#####", "#....", ".###."},
-    ['f' - 32] = {"..##.", ".#..#", ".#...", "###..", ".#...", ".#...", ".#..."},
-    ['g' - 32] = {".....", ".....", ".####", "#...#", "#...#", "#...#", ".####", "....#", ".###."},
-    ['h' - 32] = {"#....", "#....", "#.##.", "##..#", "#...#", "#...#", "#...#"},
-    ['i' - 32] = {"..#..", ".....", ".##..", "..#..", "..#..", "..#..", ".###."},
-    ['j' - 32] = {"...#.", ".....", "..##.", "...#.", "...#.", "...#.", "...#.", "#..#.", ".##.."},
-    ['k' - 32] = {"#....", "#....", "#..#.", "#.#..", "##...", "#.#..", "#..#."},
-    ['l' - 32] = {".##..", "..#..", "..#..", "..#..", "..#..", "..#..", ".###."},
-    ['m' - 32] = {".....", ".....", "##.#.", "#.#.#", "#.#.#", "#.#.#", "#.#.#"},
-    ['n' - 32] = {".....", ".....", "#.##.", "##..#", "#...#", "#...#", "#...#"},
-    ['o' - 32] = {".....", ".....", ".###.", "#...#", "#...#", "#...#", ".###."},
-    ['p' - 32] = {".....", ".....", "####.", "#...#", "#...#", "#...#", "####.", "#....", "#...."},
-    ['q' - 32] = {".....", ".....", ".####", "#...#", "#...#", "#...#", ".####", "....#", "....#"},
-    ['r' - 32] = {".....", ".....", "#.##.", "##..#", "#....", "#....", "#...."},
-    ['s' - 32] = {".....", ".....", ".####", "#....", ".###.", "....#", "####."},
-    ['t' - 32] = {".#...", ".#...", "###..", ".#...", ".#...", ".#..#", "..##."},
-    ['u' - 32] = {".....", ".....", "#...#", "#...#", "#...#", "#..##", ".##.#"},
-    ['v' - 32] = {".....", ".....", "#...#", "#...#", "#...#", ".#.#.", "..#.."},
-    ['w' - 32] = {".....", ".....", "#...#", "#...#", "#.#.#", "#.#.#", ".#.#."},
-    ['x' - 32] = {".....", ".....", "#...#", ".#.#.", "..#..", ".#.#.", "#...#"},
-    ['y' - 32] = {".....", ".....", "#...#", "#...#", "#...#", "#...#", ".####", "....#", ".###."},
-    ['z' - 32] = {".....", ".....", "#####", "...#.", "..#..", ".#...", "#####"},
-    ['{' - 32] = {"...##", "..#..", "..#..", ".#...", "..#..", "..#..", "...##"},
-    ['|' - 32] = {"..#..", "..#..", "..#..", "..#..", "..#..", "..#..", "..#..", "..#.."},
-    ['}' - 32] = {"##...", "..#..", "..#..", "...#.", "..#..", "..#..", "##..."},
-    ['~' - 32] = {".....", ".....", ".#...", "#.#.#", "...#."},
-};
 
-/* ------------------------------------------------------------------------ */
-/* the image: RGBA, rows bottom-up as GL leaves them; overlay helpers take    */
-/* top-down coordinates                                                      */
-/* ------------------------------------------------------------------------ */
 
-typedef struct {
-    unsigned char *px;
-    int w, h;
-} Image;
-
-typedef struct {
-    unsigned char r, g, b;
-} RGB;
 
 static const RGB BLACK = {0, 0, 0};
-
-static void put(Image *im, int x, int y, RGB c)
-{
-    if (x < 0 || y < 0 || x >= im->w || y >= im->h)
-        return;
-    unsigned char *p = im->px + 4 * ((size_t)(im->h - 1 - y) * im->w + x);
-    p[0] = c.r;
-    p[1] = c.g;
-    p[2] = c.b;
-    p[3] = 255;
-}
-
-static void fill_rect(Image *im, int x0, int y0, int w, int h, RGB c)
-{
-    for (int y = y0; y < y0 + h; y++)
-        for (int x = x0; x < x0 + w; x++)
-            put(im, x, y, c);
-}
-
-static void rect_outline(Image *im, int x0, int y0, int w, int h, RGB c)
-{
-    fill_rect(im, x0, y0, w, 1, c);
-    fill_rect(im, x0, y0 + h - 1, w, 1, c);
-    fill_rect(im, x0, y0, 1, h, c);
-    fill_rect(im, x0 + w - 1, y0, 1, h, c);
-}
-
-static int text_width(const char *s)
-{
-    size_t n = strlen(s);
-    return n ? (int)n * FADV - FSCALE : 0;
-}
-
-/* Draw s with its top-left corner at (x, y) (top of the cap height). */
-static void draw_text(Image *im, int x, int y, const char *s, RGB c)
-{
-    for (; *s; s++, x += FADV) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch < 32 || ch > 126)
-            ch = '?';
-        const char *const *g = FONT[ch - 32];
-        for (int r = 0; r < FH; r++) {
-            if (!g[r])
-                continue;
-            for (int col = 0; col < FW && g[r][col]; col++)
-                if (g[r][col] == '#')
-                    fill_rect(im, x + col * FSCALE, y + r * FSCALE, FSCALE,
-                              FSCALE, c);
-        }
-    }
-}
 
 /* ------------------------------------------------------------------------ */
 /* colours                                                                   */
 /* ------------------------------------------------------------------------ */
 
-typedef struct {
-    double t;
-    RGB c;
-} Stop;
+
 
 /* viridis, sampled at nine points */
 static const Stop VIRIDIS[] = {
@@ -430,7 +178,6 @@ static const RGB COL_WALL = {215, 35, 35};
 static const RGB COL_WALL_GREY = {150, 150, 150};
 static const RGB COL_OTHER[] = {{40, 160, 60}, {240, 150, 20}, {140, 60, 170}};
 static const RGB COL_NONFINITE = {255, 0, 255};
-static const RGB COL_FRAME = {120, 120, 120};
 
 static RGB cmap_eval(const Stop *st, int n, double t)
 {
@@ -463,302 +210,6 @@ static RGB type_colour(double t)
     if (k >= 2 && k <= 4)
         return COL_OTHER[k - 2];
     return COL_WALL_GREY;
-}
-
-/* ------------------------------------------------------------------------ */
-/* numbers for labels                                                        */
-/* ------------------------------------------------------------------------ */
-
-/* a round number (1, 2 or 5 times a power of ten) near x > 0 */
-static double nice(double x)
-{
-    if (!(x > DBL_MIN) || !isfinite(x))
-        return x;
-    double e = floor(log10(x)), p = pow(10, e), f = x / p;
-    double nf = f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10;
-    return nf * p;
-}
-
-static void fmt_tick(char *buf, size_t cap, double v, double step, double amax)
-{
-    if (fabs(v) < step * 1e-6)
-        v = 0.0;
-    if (amax >= 1e5 || step < 1e-4) {
-        /* enough significant digits to tell neighbouring ticks apart */
-        int prec = (int)ceil(log10(amax / step) - 1e-9) + 1;
-        prec = prec < 3 ? 3 : prec > 15 ? 15 : prec;
-        snprintf(buf, cap, "%.*g", prec, v);
-    } else {
-        int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
-        if (dec > 6)
-            dec = 6;
-        snprintf(buf, cap, "%.*f", dec, v);
-    }
-}
-
-/* Ticks at the multiples of step within [lo, hi]; at most 16. */
-static int make_ticks(double lo, double hi, double step, double val[16],
-                      char lab[16][32])
-{
-    double amax = fmax(fabs(lo), fabs(hi));
-    if (!(step > 0) || !isfinite(step) || !isfinite(lo / step))
-        return 0;
-    double t0 = ceil(lo / step - 1e-9) * step;
-    int n = 0;
-    for (int k = 0; k < 16; k++) {
-        double t = t0 + k * step;
-        if (t > hi + 1e-9 * step)
-            break;
-        val[n] = t;
-        fmt_tick(lab[n], 32, t, step, amax);
-        n++;
-    }
-    return n;
-}
-
-/* ------------------------------------------------------------------------ */
-/* options                                                                   */
-/* ------------------------------------------------------------------------ */
-
-typedef struct {
-    const char *in, *out, *field, *title;
-    int coolwarm;
-    int has_range;
-    double lo, hi;
-    int has_view;
-    double vx0, vy0, vx1, vy1;
-    int W, H;          /* 0: automatic */
-    double radius;     /* 0: automatic */
-    double vscale;     /* 0: no arrows */
-} Opts;
-
-static void help(void)
-{
-    printf(
-"Usage: " PROG " IN.vtk OUT.png [options]\n"
-"Render a 2D particle snapshot (legacy VTK ASCII POLYDATA) to a PNG image.\n"
-"\n"
-"Each point is drawn as a filled disk, off screen with OSMesa, seen through an\n"
-"orthographic view of the plane with the aspect ratio preserved, on white.\n"
-"A scale bar and the time (t=... from the VTK title line) are drawn below the\n"
-"plot.  The same input and options give a byte-identical PNG (for a given\n"
-"Mesa driver and zlib: llvmpipe and softpipe rasterise edges differently).\n"
-"\n"
-"Options:\n"
-"  --field NAME|type   colour by particle type (default: 'type': fluid (0)\n"
-"                      blue, wall (1) red) or by the scalar field NAME, with a\n"
-"                      colour map, walls grey and a colour bar. A VECTORS\n"
-"                      field NAME is shown by its magnitude.\n"
-"  --range LO HI       colour map range (default: min..max of the non-wall\n"
-"                      particles; -m..m with m = max |value| for coolwarm)\n"
-"  --cmap viridis|coolwarm   colour map (default viridis)\n"
-"  --view X0 Y0 X1 Y1  the box of the plane to show, in data units (default:\n"
-"                      bounding box of the points plus a 5%% margin, at\n"
-"                      least 1.5 disk radii); it is\n"
-"                      widened if needed to fit the image's aspect ratio\n"
-"  --size W [H]        image size in pixels, 32..8192 (default width 800);\n"
-"                      without H (or with H = 0) the height follows the\n"
-"                      aspect ratio of the view\n"
-"  --radius R          disk radius in data units (default: half the median\n"
-"                      nearest-neighbour distance); disks are at least 1 px\n"
-"  --vectors SCALE     draw velocity arrows (VECTORS velocity) of length\n"
-"                      SCALE*|u| in data units\n"
-"  --title TEXT        a title above the plot (ASCII)\n"
-"  -h, --help          show this help\n"
-"\n"
-"Values that are not finite are drawn magenta. Errors are reported on stderr,\n"
-"with file and line for malformed input; the exit status is then 1 (2 for a\n"
-"bad command line).\n");
-}
-
-static double arg_num(int argc, char **argv, int *i, const char *opt)
-{
-    double v;
-    if (*i + 1 >= argc)
-        usage_error("%s needs a number", opt);
-    (*i)++;
-    if (!parse_double(argv[*i], &v) || !isfinite(v))
-        usage_error("%s: '%s' is not a finite number", opt, argv[*i]);
-    return v;
-}
-
-static int arg_int(int argc, char **argv, int *i, const char *opt, int lo,
-                   int hi)
-{
-    long v;
-    if (*i + 1 >= argc)
-        usage_error("%s needs an integer", opt);
-    (*i)++;
-    if (!parse_long(argv[*i], &v) || v < lo || v > hi)
-        usage_error("%s: '%s' is not an integer in %d..%d", opt, argv[*i], lo,
-                    hi);
-    return (int)v;
-}
-
-static void parse_args(int argc, char **argv, Opts *o)
-{
-    memset(o, 0, sizeof *o);
-    o->field = "type";
-    int npos = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            help();
-            exit(0);
-        } else if (strcmp(a, "--field") == 0) {
-            if (i + 1 >= argc || !argv[i + 1][0])
-                usage_error("--field needs a name");
-            o->field = argv[++i];
-        } else if (strcmp(a, "--range") == 0) {
-            o->lo = arg_num(argc, argv, &i, a);
-            o->hi = arg_num(argc, argv, &i, a);
-            if (!(o->hi > o->lo) || !isfinite(o->hi - o->lo))
-                usage_error("--range: need LO < HI (and a finite HI - LO)");
-            o->has_range = 1;
-        } else if (strcmp(a, "--view") == 0) {
-            o->vx0 = arg_num(argc, argv, &i, a);
-            o->vy0 = arg_num(argc, argv, &i, a);
-            o->vx1 = arg_num(argc, argv, &i, a);
-            o->vy1 = arg_num(argc, argv, &i, a);
-            if (!(o->vx1 > o->vx0 && o->vy1 > o->vy0))
-                usage_error("--view: need X0 < X1 and Y0 < Y1");
-            if (!isfinite(o->vx1 - o->vx0) || !isfinite(o->vy1 - o->vy0))
-                usage_error("--view: box too large");
-            o->has_view = 1;
-        } else if (strcmp(a, "--size") == 0) {
-            o->W = arg_int(argc, argv, &i, a, 32, 8192);
-            long h;
-            o->H = 0;
-            if (i + 1 < argc && parse_long(argv[i + 1], &h)) {
-                i++;
-                if (h != 0 && (h < 32 || h > 8192))
-                    usage_error("--size: height '%s' is not in 32..8192 (or 0)",
-                                argv[i]);
-                o->H = (int)h;
-            }
-        } else if (strcmp(a, "--radius") == 0) {
-            o->radius = arg_num(argc, argv, &i, a);
-            if (!(o->radius > 0))
-                usage_error("--radius must be positive");
-        } else if (strcmp(a, "--vectors") == 0) {
-            o->vscale = arg_num(argc, argv, &i, a);
-            if (!(o->vscale > 0))
-                usage_error("--vectors: SCALE must be positive");
-        } else if (strcmp(a, "--title") == 0) {
-            if (i + 1 >= argc)
-                usage_error("--title needs a text");
-            o->title = argv[++i];
-        } else if (strcmp(a, "--cmap") == 0) {
-            if (i + 1 >= argc)
-                usage_error("--cmap needs viridis or coolwarm");
-            i++;
-            if (strcmp(argv[i], "viridis") == 0)
-                o->coolwarm = 0;
-            else if (strcmp(argv[i], "coolwarm") == 0)
-                o->coolwarm = 1;
-            else
-                usage_error("--cmap: unknown colour map '%s' (viridis or "
-                            "coolwarm)", argv[i]);
-        } else if (a[0] == '-' && a[1] == '-') {
-            usage_error("unknown option '%s'", a);
-        } else {
-            if (npos == 0)
-                o->in = a;
-            else if (npos == 1)
-                o->out = a;
-            else
-                usage_error("unexpected argument '%s'", a);
-            npos++;
-        }
-    }
-    if (npos < 2)
-        usage_error("need an input VTK file and an output PNG file");
-}
-
-/* ------------------------------------------------------------------------ */
-/* PNG                                                                       */
-/* ------------------------------------------------------------------------ */
-
-static void png_fail(png_structp png, png_const_charp msg)
-{
-    fprintf(stderr, PROG ": libpng: %s\n", msg);
-    png_longjmp(png, 1);
-}
-
-static void png_warn(png_structp png, png_const_charp msg)
-{
-    (void)png;
-    fprintf(stderr, PROG ": libpng warning: %s\n", msg);
-}
-
-/* Write the bottom-up RGBA image as an RGB PNG, top row first. */
-static int write_png(const char *path, const Image *im)
-{
-    size_t stride = (size_t)im->w * 3;
-    unsigned char *rgb = xmalloc((size_t)im->h, stride);
-    png_bytep *rows = xmalloc((size_t)im->h, sizeof *rows);
-    for (int y = 0; y < im->h; y++) {
-        const unsigned char *src = im->px + 4 * (size_t)(im->h - 1 - y) * im->w;
-        unsigned char *dst = rgb + (size_t)y * stride;
-        for (int x = 0; x < im->w; x++) {
-            dst[3 * x] = src[4 * x];
-            dst[3 * x + 1] = src[4 * x + 1];
-            dst[3 * x + 2] = src[4 * x + 2];
-        }
-        rows[y] = dst;
-    }
-    FILE *fp = fopen(path, "wb");
-    if (!fp) {
-        fprintf(stderr, PROG ": %s: cannot write: %s\n", path, strerror(errno));
-        free(rows);
-        free(rgb);
-        return -1;
-    }
-    g_out_partial = path;
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, png_fail, png_warn);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!png || !info) {
-        fprintf(stderr, PROG ": libpng: cannot initialise\n");
-        png_destroy_write_struct(png ? &png : NULL, NULL);
-        fclose(fp);
-        remove(path);
-        free(rows);
-        free(rgb);
-        return -1;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        fclose(fp);
-        remove(path);
-        free(rows);
-        free(rgb);
-        return -1;
-    }
-    png_init_io(png, fp);
-    png_set_IHDR(png, info, (png_uint_32)im->w, (png_uint_32)im->h, 8,
-                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, 6);   /* fixed, so the bytes are too */
-    png_write_info(png, info);
-    png_write_image(png, rows);
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    free(rows);
-    free(rgb);
-    if (fflush(fp) != 0 || ferror(fp)) {
-        fprintf(stderr, PROG ": %s: write error: %s\n", path, strerror(errno));
-        fclose(fp);
-        remove(path);
-        return -1;
-    }
-    if (fclose(fp) != 0) {
-        fprintf(stderr, PROG ": %s: write error: %s\n", path, strerror(errno));
-        remove(path);
-        return -1;
-    }
-    g_out_partial = NULL;
-    return 0;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -805,12 +256,12 @@ static void batch_vertex(Batch *b, GLenum mode, double x, double y, RGB c)
 int main(int argc, char **argv)
 {
     Opts o;
-    parse_args(argc, argv, &o);
+    render_parse_args(argc, argv, &o);
 
     struct data_snap s;
     struct mpf_error rerr = {0};
     if (data_snap_read(o.in, &s, &rerr))
-        fail("%s", rerr.msg);
+        render_fail("%s", rerr.msg);
     const long n = (long)s.n;
 
     /* ---- what to colour by ---- */
@@ -836,15 +287,15 @@ int main(int argc, char **argv)
     if (o.vscale > 0) {
         fvel = get_field(&s, "velocity", &fvel_) ? &fvel_ : NULL;
         if (!fvel || fvel->ncomp < 2)
-            fail("%s: --vectors needs a VECTORS velocity field", o.in);
+            render_fail("%s: --vectors needs a VECTORS velocity field", o.in);
     }
     double *val = NULL;
-    int *is_wall = xmalloc((size_t)n, sizeof *is_wall);
+    int *is_wall = render_xmalloc((size_t)n, sizeof *is_wall);
     for (long i = 0; i < n; i++)
         is_wall[i] = ftype && fabs(ftype->v[i * ftype->ncomp] - 1) < 0.5;
     double lo = 0, hi = 1;
     if (fval) {
-        val = xmalloc((size_t)n, sizeof *val);
+        val = render_xmalloc((size_t)n, sizeof *val);
         for (long i = 0; i < n; i++) {
             const double *p = fval->v + (size_t)i * fval->ncomp;
             if (fval->is_vector) {
@@ -891,7 +342,7 @@ int main(int argc, char **argv)
                 lo -= d;
                 hi += d;
                 if (!isfinite(hi - lo))
-                    fail("%s: field '%s' has values too large to map", o.in,
+                    render_fail("%s: field '%s' has values too large to map", o.in,
                          o.field);
             }
         }
@@ -906,7 +357,7 @@ int main(int argc, char **argv)
         by1 = fmax(by1, s.y[i]);
     }
     if (!isfinite(bx1 - bx0) || !isfinite(by1 - by0))
-        fail("%s: coordinates span too large a range", o.in);
+        render_fail("%s: coordinates span too large a range", o.in);
     double ext = fmax(bx1 - bx0, by1 - by0);
     double r = o.radius;
     if (r <= 0) {
@@ -931,56 +382,20 @@ int main(int argc, char **argv)
     }
     if (!(vx1 > vx0 && vy1 > vy0) || !isfinite(vx1 - vx0) ||
         !isfinite(vy1 - vy0))
-        fail("%s: cannot make a view box from these coordinates", o.in);
+        render_fail("%s: cannot make a view box from these coordinates", o.in);
 
-    /* ---- layout (pixels, top-down) ---- */
-    const int pad = 10;
-    char tick_lab[16][32];
-    double tick_val[16];
-    int nticks = 0, barw = 16, ticklen = 5;
-    double tick_step = 1;
-    char fname_lab[48];
-    int right = pad;
-    if (fval) {
-        tick_step = nice((hi - lo) / 5);
-        nticks = make_ticks(lo, hi, tick_step, tick_val, tick_lab);
-        snprintf(fname_lab, sizeof fname_lab, fval->is_vector ? "|%s|" : "%s",
-                 fval->name);
-        int lw = 0;
-        for (int k = 0; k < nticks; k++)
-            if (text_width(tick_lab[k]) > lw)
-                lw = text_width(tick_lab[k]);
-        int need = barw + ticklen + 4 + lw;
-        int nw = text_width(fname_lab);
-        if (nw > 400)
-            nw = 400;
-        right = 2 * pad + (need > nw ? need : nw) + pad;
-    }
-    const int left = pad;
-    const int top = o.title ? pad + FLINE + 4 : pad;
-    const int bottom = pad + FLINE + pad;
+    /* ---- size (pixels): the image is the view box ---- */
     int W, H, pw, ph;
     double vw = vx1 - vx0, vh = vy1 - vy0;
-    W = o.W ? o.W : 800;
-    pw = W - left - right;
-    const int minph = fval ? 100 : 16;   /* room for a colour bar */
-    if (pw < 16)
-        fail("image width %d too small for the plot (need at least %d)", W,
-             left + right + 16);
+    W = pw = o.W ? o.W : 800;
     if (o.H) {
-        H = o.H;
-        ph = H - top - bottom;
-        if (ph < minph)
-            fail("image height %d too small for the plot (need at least %d)",
-                 H, top + bottom + minph);
+        H = ph = o.H;
     } else {
         double fph = pw * (vh / vw);
         /* at most 4 times as tall as wide, and within 8192 pixels */
-        int maxph = 8192 - top - bottom;
-        if (maxph > 4 * W)
-            maxph = 4 * W;
-        ph = fph > maxph ? maxph : fph < minph ? minph : (int)lround(fph);
-        H = ph + top + bottom;
+        int maxph = 8192 < 4 * W ? 8192 : 4 * W;
+        ph = fph > maxph ? maxph : fph < 16 ? 16 : (int)lround(fph);
+        H = ph;
     }
     /* widen the view to the plot's aspect ratio, about its centre */
     {
@@ -996,24 +411,23 @@ int main(int argc, char **argv)
         vy1 = cy + 0.5 * vh;
     }
     const double ppu = pw / vw;   /* pixels per data unit */
-    const int plot_x = left, plot_y = top;
 
     /* ---- GL ---- */
     Image im;
     im.w = W;
     im.h = H;
-    im.px = xmalloc((size_t)W * H, 4);
+    im.px = render_xmalloc((size_t)W * H, 4);
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
     if (!ctx)
-        fail("cannot create an OSMesa context");
+        render_fail("cannot create an OSMesa context");
     if (!OSMesaMakeCurrent(ctx, im.px, GL_UNSIGNED_BYTE, W, H))
-        fail("OSMesaMakeCurrent failed for a %dx%d buffer", W, H);
+        render_fail("OSMesaMakeCurrent failed for a %dx%d buffer", W, H);
     {
         GLint mw = 0, mh = 0;
         OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &mw);
         OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &mh);
         if ((mw > 0 && W > mw) || (mh > 0 && H > mh))
-            fail("image %dx%d larger than OSMesa allows (%dx%d)", W, H, mw, mh);
+            render_fail("image %dx%d larger than OSMesa allows (%dx%d)", W, H, mw, mh);
     }
     glDisable(GL_DITHER);
     glDisable(GL_DEPTH_TEST);
@@ -1022,11 +436,7 @@ int main(int argc, char **argv)
     glShadeModel(GL_FLAT);
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    /* GL's y runs upwards: the plot's bottom edge is at H - top - ph */
-    int gl_y = H - plot_y - ph;
-    glViewport(plot_x, gl_y, pw, ph);
-    glScissor(plot_x, gl_y, pw, ph);
-    glEnable(GL_SCISSOR_TEST);
+    glViewport(0, 0, pw, ph);
     /* coordinates relative to the view centre keep float precision */
     const double cx = 0.5 * (vx0 + vx1), cy = 0.5 * (vy0 + vy1);
     glMatrixMode(GL_PROJECTION);
@@ -1052,9 +462,9 @@ int main(int argc, char **argv)
     Batch b;
     b.cap = BATCH * (seg + 1);
     b.nv = b.ni = 0;
-    b.xy = xmalloc((size_t)b.cap * 2, sizeof *b.xy);
-    b.rgba = xmalloc((size_t)b.cap * 4, sizeof *b.rgba);
-    b.idx = xmalloc((size_t)BATCH * seg * 3, sizeof *b.idx);
+    b.xy = render_xmalloc((size_t)b.cap * 2, sizeof *b.xy);
+    b.rgba = render_xmalloc((size_t)b.cap * 4, sizeof *b.rgba);
+    b.idx = render_xmalloc((size_t)BATCH * seg * 3, sizeof *b.idx);
     /* disks of at most three pixels across: square points of that size
        look the same and are much cheaper */
     int as_points = rpx < 1.5;
@@ -1131,70 +541,13 @@ int main(int argc, char **argv)
     glFinish();
     GLenum err = glGetError();
     if (err != GL_NO_ERROR)
-        fail("OpenGL error 0x%04x while drawing", (unsigned)err);
+        render_fail("OpenGL error 0x%04x while drawing", (unsigned)err);
     free(b.xy);
     free(b.rgba);
 
-    /* ---- overlays, drawn into the buffer directly ---- */
-    rect_outline(&im, plot_x - 1, plot_y - 1, pw + 2, ph + 2, COL_FRAME);
-
-    if (o.title) {
-        int tw = text_width(o.title);
-        int tx = plot_x + (pw - tw) / 2;
-        if (tx < pad)
-            tx = pad;
-        draw_text(&im, tx, pad, o.title, BLACK);
-    }
-
-    /* scale bar, bottom left: a round length near a fifth of the view */
-    {
-        double L = nice(vw / 5);
-        int len = (int)lround(L * ppu);
-        char lab[32];
-        snprintf(lab, sizeof lab, "%g", L);
-        int y = plot_y + ph + pad;             /* top of the text row */
-        int ymid = y + FCAP / 2;
-        fill_rect(&im, plot_x, ymid - 1, len, 3, BLACK);
-        fill_rect(&im, plot_x, ymid - 5, 2, 11, BLACK);
-        fill_rect(&im, plot_x + len - 2, ymid - 5, 2, 11, BLACK);
-        draw_text(&im, plot_x + len + 8, y, lab, BLACK);
-    }
-    /* time, bottom right */
-    if (isfinite(s.t)) {
-        char lab[64];
-        snprintf(lab, sizeof lab, "t=%g", s.t);
-        draw_text(&im, plot_x + pw - text_width(lab), plot_y + ph + pad, lab,
-                  BLACK);
-    }
-    /* colour bar, right */
-    if (fval) {
-        int bx = plot_x + pw + 2 * pad;
-        int by = plot_y + FLINE + 12;
-        int bh = ph - FLINE - 12 - FCAP / 2;
-        if (bh < 8)
-            bh = 8;
-        /* fewer ticks if the labels would crowd (coarser labels are no
-           wider than the ones the layout was made for) */
-        while (nticks > 2 && tick_step / (hi - lo) * bh < FLINE + 6) {
-            tick_step = nice(2 * tick_step);
-            nticks = make_ticks(lo, hi, tick_step, tick_val, tick_lab);
-        }
-        draw_text(&im, bx, plot_y, fname_lab, BLACK);
-        for (int yy = 0; yy < bh; yy++) {
-            double t = 1.0 - (yy + 0.5) / bh;
-            fill_rect(&im, bx, by + yy, barw, 1, cmap_eval(cm, ncm, t));
-        }
-        rect_outline(&im, bx - 1, by - 1, barw + 2, bh + 2, BLACK);
-        for (int k = 0; k < nticks; k++) {
-            double t = (tick_val[k] - lo) / (hi - lo);
-            int ty = by + (int)lround((1.0 - t) * (bh - 1));
-            fill_rect(&im, bx + barw, ty, ticklen, 1, BLACK);
-            draw_text(&im, bx + barw + ticklen + 4, ty - FCAP / 2,
-                      tick_lab[k], BLACK);
-        }
-    }
-
-    int rc = write_png(o.out, &im) == 0 ? 0 : 1;
+    int rc = render_write_png(o.out, &im) == 0 ? 0 : 1;
+    if (rc == 0 && o.frame)
+        rc = render_write_frame(&o, &s, fval, cm, ncm, (double[4]){vx0, vy0, vx1, vy1}, pw, ph, lo, hi);
     OSMesaDestroyContext(ctx);
     free(im.px);
     free(val);

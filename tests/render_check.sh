@@ -1,7 +1,8 @@
 #!/bin/sh
 # render_check.sh BIN_DIR - a quick check of BIN_DIR/render.
 # Writes a small synthetic VTK snapshot, renders it twice and checks that the
-# runs succeed, give a PNG and give byte-identical files; then checks that a
+# runs succeed, give a PNG and give byte-identical files; that --frame describes
+# the picture for figures/frame.gp, which frames it with gnuplot; then that a
 # malformed snapshot is refused with a message naming the file and line.
 # Prints "ok - ..." or "not ok - ..." per check; exits 1 if any check failed.
 
@@ -77,10 +78,23 @@ check "the output starts with the PNG signature" is_png "$tmp/a.png"
 check "two runs give byte-identical PNGs" cmp -s "$tmp/a.png" "$tmp/b.png"
 
 "$render" "$tmp/snap.vtk" "$tmp/c.png" --field pressure --vectors 0.05 \
-    --title "check" --size 400 2> "$tmp/c.err"
+    --size 400 --frame "$tmp/c.gp" 2> "$tmp/c.err"
 rc_c=$?
-check "a field with colour bar and vectors renders (exit 0)" test "$rc_c" -eq 0
+check "a field with vectors renders (exit 0)" test "$rc_c" -eq 0
 check "the field rendering is a PNG" is_png "$tmp/c.png"
+# the picture is the view box only: 400 pixels wide as asked, no margins
+# shellcheck disable=SC2317
+png_width() { od -An -tu1 -j16 -N4 "$1" | awk '{ print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4 }'; }
+check "the picture is exactly --size wide (400)" test "$(png_width "$tmp/c.png")" -eq 400
+# shellcheck disable=SC2317
+has_frame() { grep -q "^x0 = " "$1" && grep -q "^have_field = 1" "$1" && grep -q "^field = 'pressure'" "$1" && grep -q "^palette = " "$1"; }
+check "--frame gives the view box, the field and its palette" has_frame "$tmp/c.gp"
+if command -v gnuplot > /dev/null; then
+    here=$(cd "$(dirname "$0")/.." && pwd)
+    gnuplot -e "frame='$tmp/c.gp'; out='$tmp/framed'; title='check'" "$here/figures/frame.gp" 2> "$tmp/f.err"
+    check "figures/frame.gp draws the axes and colour bar around it (a PNG)" is_png "$tmp/framed.png"
+    check "the framed picture is wider than the picture" test "$(png_width "$tmp/framed.png")" -gt 400
+fi
 
 # --- a malformed snapshot: a bad number on line 7 ---------------------------
 cat > "$tmp/bad.vtk" <<'EOF'
@@ -100,7 +114,7 @@ check "the error message gives the line (7)" grep -qF "$tmp/bad.vtk:7:" "$tmp/ba
 check "no PNG is left for the malformed VTK" test ! -e "$tmp/bad.png"
 
 if [ "$failed" -ne 0 ]; then
-    for f in a b c bad; do
+    for f in a b c f bad; do
         [ -s "$tmp/$f.err" ] && sed "s/^/# $f: /" "$tmp/$f.err"
     done
     exit 1
