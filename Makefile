@@ -77,8 +77,8 @@ test: $(TEST_BIN) $(B)/mpf $(B)/render
 # `make report`: out/report.pdf (pdflatex of report/report.tex). Both build from any
 # state of out/ (missing or failed results show as n/a or in red), so both always run.
 # O=DIR points them at another output folder.
-$(B)/report-values: $(B)/report/values.o
-	$(CC) $(CFLAGS) -o $@ $^ -ljson-c -lm
+$(B)/report-values: $(B)/report/values.o $(B)/libdata.a $(B)/libsolver.a
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(DATA_LIBS)
 .PHONY: figures
 figures: $(B)/report-values $(B)/render
 	@sh figures/figures.sh $(B) $(O)

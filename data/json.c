@@ -115,7 +115,7 @@ int data_json_read(const char *path, struct json_object **o, struct mpf_error *e
 		long line = 1;
 		for (size_t i = 0; i < end && i < len; i++)
 			line += b[i] == '\n';
-		st = mpf_fail(err, MPF_EIO, "%s:%ld: not JSON: %s", path, line, json_tokener_error_desc(je));
+		st = mpf_fail(err, MPF_EIO, "%s:%ld: unreadable JSON (%s)", path, line, json_tokener_error_desc(je));
 	} else if (!json_object_is_type(v, json_type_object))
 		st = mpf_fail(err, MPF_EIO, "%s:1: not a JSON object", path);
 	else {

@@ -9,7 +9,8 @@
    Anything missing (no results.json, a key absent or null, no run folder) becomes
    "n/a" or a have_* = 0 flag and a visible note: the report must build from any state.
    Usage: report-values [--out DIR] [--table FILE]; DIR defaults to $REPORT_OUT or "out". */
-#include <json-c/json.h>
+#include "data.h"
+#include "output.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -48,20 +49,6 @@ static int exists(const char *path)
 {
 	struct stat st;
 	return stat(path, &st) == 0;
-}
-
-static int mkdirs(const char *path)
-{
-	char tmp[PATHLEN];
-	sfmt(tmp, sizeof tmp, "%s", path);
-	for (char *p = tmp + 1; *p; p++)
-		if (*p == '/') {
-			*p = 0;
-			if (mkdir(tmp, 0777) && errno != EEXIST)
-				return -1;
-			*p = '/';
-		}
-	return mkdir(tmp, 0777) && errno != EEXIST ? -1 : 0;
 }
 
 static FILE *open_out(const char *dir, const char *name)
@@ -113,60 +100,6 @@ static void free_list(char **v, int n)
 	for (int i = 0; i < n; i++)
 		free(v[i]);
 	free(v);
-}
-
-/* ------------------------------------------------------------------ key = value files */
-
-#define KV_MAX 128
-struct kv {
-	int n;
-	char key[KV_MAX][48], val[KV_MAX][160];
-};
-
-/* table1.ini and case.txt: "key = value", '#' comments; a repeated key keeps the first. */
-static int kv_load(struct kv *t, const char *path)
-{
-	t->n = 0;
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return -1;
-	char line[512];
-	while (fgets(line, sizeof line, f) && t->n < KV_MAX) {
-		char *h = strchr(line, '#');
-		if (h)
-			*h = 0;
-		char *eq = strchr(line, '=');
-		if (!eq)
-			continue;
-		*eq = 0;
-		char *k = line, *v = eq + 1;
-		while (*k == ' ' || *k == '\t')
-			k++;
-		for (char *e = k + strlen(k); e > k && (e[-1] == ' ' || e[-1] == '\t'); *--e = 0)
-			;
-		while (*v == ' ' || *v == '\t')
-			v++;
-		for (char *e = v + strlen(v); e > v && strchr(" \t\r\n", e[-1]); *--e = 0)
-			;
-		int dup = 0;
-		for (int i = 0; i < t->n; i++)
-			dup |= strcmp(t->key[i], k) == 0;
-		if (dup || !*k)
-			continue;
-		sfmt(t->key[t->n], sizeof t->key[0], "%s", k);
-		sfmt(t->val[t->n], sizeof t->val[0], "%s", v);
-		t->n++;
-	}
-	fclose(f);
-	return 0;
-}
-
-static const char *kv_get(const struct kv *t, const char *key)
-{
-	for (int i = 0; i < t->n; i++)
-		if (strcmp(t->key[i], key) == 0)
-			return t->val[i];
-	return NULL;
 }
 
 /* ------------------------------------------------------------------ JSON access */
@@ -415,185 +348,45 @@ static const char *state(int b)
 	return b > 0 ? "pass" : b == 0 ? "fail" : "unknown";
 }
 
-/* ------------------------------------------------------------------ data files */
+/* ------------------------------------------------------------------ data files (libdata) */
 
-struct series {
-	int n, ncol;
-	char name[48][24];
-	double *col[48];
-};
-
-static void series_free(struct series *s)
+/* A file that is there but malformed is said on stderr (figures.log) and treated as
+   missing: the report must build from any state. */
+static int said(int st, const struct mpf_error *err)
 {
-	for (int c = 0; c < s->ncol; c++)
-		free(s->col[c]);
-	memset(s, 0, sizeof *s);
+	if (st && strstr(err->msg, "cannot open") == NULL)
+		fprintf(stderr, "report-values: %s\n", err->msg);
+	return st ? -1 : 0;
 }
 
-/* A CSV file (series.csv, or the judge's out/data/NAME.csv: '#' comments, a header
-   line, rows) as columns of numbers: "nan" and text become NaN. */
-static int csv_read(const char *path, struct series *s)
+/* series.csv (strict), the judge's tables (comments, text as NaN): 0 if it has rows */
+static int series_read(const char *path, struct data_series *s)
 {
-	memset(s, 0, sizeof *s);
-	FILE *f = fopen(path, "r");
-	if (!f)
+	struct mpf_error err = {0};
+	if (said(data_series_read(path, s, &err), &err))
 		return -1;
-	char line[8192];
-	int cap = 0, header = 0;
-	while (fgets(line, sizeof line, f)) {
-		if (line[0] == '#' || line[0] == '\n')
-			continue;
-		char *save = NULL;
-		if (!header) {
-			for (char *t = strtok_r(line, ",\r\n", &save); t && s->ncol < 48; t = strtok_r(NULL, ",\r\n", &save))
-				sfmt(s->name[s->ncol++], sizeof s->name[0], "%s", t);
-			header = 1;
-			continue;
-		}
-		if (s->n == cap) {
-			cap = cap ? 2 * cap : 256;
-			for (int c = 0; c < s->ncol; c++) {
-				double *w = realloc(s->col[c], (size_t)cap * sizeof *w);
-				if (!w) {
-					fclose(f);
-					return -1;
-				}
-				s->col[c] = w;
-			}
-		}
-		char *p = line;
-		for (int c = 0; c < s->ncol; c++) {
-			char *end;
-			double v = strtod(p, &end);
-			s->col[c][s->n] = end == p ? NAN : v;
-			char *comma = strchr(p, ',');
-			p = comma ? comma + 1 : p + strlen(p);
-		}
-		s->n++;
-	}
-	fclose(f);
-	return s->n > 0 ? 0 : -1;
+	return s->n > 0 ? 0 : (data_series_free(s), -1);
 }
 
-static const double *series_col(const struct series *s, const char *name)
+static int table_read(const char *path, struct data_series *s)
 {
-	for (int c = 0; c < s->ncol; c++)
-		if (strcmp(s->name[c], name) == 0)
-			return s->col[c];
-	return NULL;
-}
-
-#define SNAP_FIELDS 16
-struct snap {
-	double t;
-	int n, nf;
-	double *x, *y;
-	char fname[SNAP_FIELDS][32];
-	int fdim[SNAP_FIELDS];
-	double *f[SNAP_FIELDS];
-};
-
-static void snap_free(struct snap *s)
-{
-	free(s->x);
-	free(s->y);
-	for (int i = 0; i < s->nf; i++)
-		free(s->f[i]);
-	memset(s, 0, sizeof *s);
-}
-
-/* The time from the title line "... t=<number> ...", NaN if none. */
-static double title_time(const char *line)
-{
-	const char *p = strstr(line, "t=");
-	while (p && p != line && p[-1] != ' ')
-		p = strstr(p + 1, "t=");
-	return p ? strtod(p + 2, NULL) : NAN;
-}
-
-static double snap_time(const char *path)
-{
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return NAN;
-	char line[512] = "";
-	double t = NAN;
-	if (fgets(line, sizeof line, f) && fgets(line, sizeof line, f))
-		t = title_time(line);
-	fclose(f);
-	return t;
-}
-
-/* Legacy VTK ASCII POLYDATA as mpf writes it: POINTS, POINT_DATA with SCALARS (one
-   component, with a LOOKUP_TABLE line) and VECTORS. Only what the figures need. */
-static int snap_read(const char *path, struct snap *s)
-{
-	memset(s, 0, sizeof *s);
-	s->t = NAN;
-	FILE *f = fopen(path, "r");
-	if (!f)
+	struct mpf_error err = {0};
+	if (said(data_table_read(path, s, &err), &err))
 		return -1;
-	char tok[128], line[512];
-	int ok = 0;
-	if (!fgets(line, sizeof line, f) || !fgets(line, sizeof line, f))
-		goto done;
-	s->t = title_time(line);
-	while (fscanf(f, "%127s", tok) == 1) {
-		if (strcmp(tok, "POINTS") == 0) {
-			if (fscanf(f, "%d %127s", &s->n, tok) != 2 || s->n <= 0 || s->n > 100000000)
-				goto done;
-			s->x = malloc((size_t)s->n * sizeof(double));
-			s->y = malloc((size_t)s->n * sizeof(double));
-			if (!s->x || !s->y)
-				goto done;
-			for (int i = 0; i < s->n; i++) {
-				double z;
-				if (fscanf(f, "%lf %lf %lf", &s->x[i], &s->y[i], &z) != 3)
-					goto done;
-			}
-			ok = 1;
-		} else if ((strcmp(tok, "SCALARS") == 0 || strcmp(tok, "VECTORS") == 0) && s->n > 0 &&
-			   s->nf < SNAP_FIELDS) {
-			int dim = tok[0] == 'V' ? 3 : 1;
-			char name[32];
-			if (fscanf(f, "%31s %127s", name, tok) != 2)
-				goto done;
-			if (!fgets(line, sizeof line, f))
-				goto done;
-			if (dim == 1) {
-				long pos = ftell(f);
-				if (fscanf(f, "%127s", tok) == 1 && strcmp(tok, "LOOKUP_TABLE") == 0) {
-					if (!fgets(line, sizeof line, f))
-						goto done;
-				} else
-					fseek(f, pos, SEEK_SET);
-			}
-			double *v = malloc((size_t)s->n * (size_t)dim * sizeof *v);
-			if (!v)
-				goto done;
-			for (int i = 0; i < s->n * dim; i++)
-				if (fscanf(f, "%lf", &v[i]) != 1) {
-					free(v);
-					goto done;
-				}
-			sfmt(s->fname[s->nf], sizeof s->fname[0], "%s", name);
-			s->fdim[s->nf] = dim;
-			s->f[s->nf++] = v;
-		}
-	}
-done:
-	fclose(f);
-	if (!ok)
-		snap_free(s);
-	return ok ? 0 : -1;
+	return s->n > 0 ? 0 : (data_series_free(s), -1);
 }
 
-static const double *snap_field(const struct snap *s, const char *name, int dim)
+static int snap_read(const char *path, struct data_snap *s)
 {
-	for (int i = 0; i < s->nf; i++)
-		if (strcmp(s->fname[i], name) == 0 && s->fdim[i] == dim)
-			return s->f[i];
-	return NULL;
+	struct mpf_error err = {0};
+	return said(data_snap_read(path, s, &err), &err);
+}
+
+/* table1.ini and case.txt through the solver's case parser */
+static int case_read(const char *path, struct data_case *dc)
+{
+	struct mpf_error err = {0};
+	return said(data_case_read(path, dc, &err), &err);
 }
 
 /* ------------------------------------------------------------------ run folders */
@@ -634,14 +427,14 @@ static void snaps_list(const char *dir, struct snaps *s)
 		if (strncmp(names[i], "snap_", 5) || len < 9 || strcmp(names[i] + len - 4, ".vtk"))
 			continue;
 		sfmt(p, sizeof p, "%s/%s", dir, names[i]);
-		double t = snap_time(p);
+		double t = data_snap_time(p);
 		if (!isfinite(t) || (s->n && t <= s->t[s->n - 1]))
 			continue;  /* names are zero-padded steps: sorted by name is by time */
 		s->path[s->n] = strdup(p);
 		s->t[s->n++] = t;
 	}
 	sfmt(p, sizeof p, "%s/final.vtk", dir);
-	double t = snap_time(p);
+	double t = data_snap_time(p);
 	if (isfinite(t) && (!s->n || t > s->t[s->n - 1])) {
 		s->path[s->n] = strdup(p);
 		s->t[s->n++] = t;
@@ -744,7 +537,7 @@ struct ctx {
 	struct json_object *res;   /* NULL when results.json is missing or unreadable */
 	char res_status[512];
 	char dir_drop[PATHLEN], dir_press[PATHLEN], dir_rise[PATHLEN];
-	struct kv table1, casekv;
+	struct data_case table1, casekv;
 	int have_table1, have_case;
 	double sigma[3], sigma_err[3], sigma_spread[3], paper[3];
 	char fit_source[128], circle_source[128];  /* where the fitted curves came from */
@@ -788,20 +581,20 @@ static void write_select(struct ctx *c)
 	fputs("fig2_snaps='", f);
 	for (int k = 0; k < m; k++) {
 		fprintf(f, "%s%s", k ? " " : "", s.path[idx[k]]);
-		struct snap p;
+		struct data_snap p;
 		if (snap_read(s.path[idx[k]], &p) == 0) {
 			double xc = 0, yc = 0;
-			for (int i = 0; i < p.n; i++) {
+			for (size_t i = 0; i < p.n; i++) {
 				xc += p.x[i];
 				yc += p.y[i];
 			}
 			xc /= p.n;
 			yc /= p.n;
-			for (int i = 0; i < p.n; i++) {
+			for (size_t i = 0; i < p.n; i++) {
 				ext = fmax(ext, fabs(p.x[i] - xc));
 				ext = fmax(ext, fabs(p.y[i] - yc));
 			}
-			snap_free(&p);
+			data_snap_free(&p);
 		}
 	}
 	fprintf(f, "'\nfig2_period=%.4g\nfig2_period_source=", T);
@@ -815,20 +608,20 @@ static void write_select(struct ctx *c)
 	   arrows can be seen. */
 	char p[PATHLEN];
 	sfmt(p, sizeof p, "%s/initial.vtk", c->dir_drop);
-	struct snap in;
-	if (c->dir_drop[0] && snap_read(p, &in) == 0 && snap_field(&in, "velocity", 3)) {
-		const double *u = snap_field(&in, "velocity", 3), *ty = snap_field(&in, "type", 1);
+	struct data_snap in;
+	if (c->dir_drop[0] && snap_read(p, &in) == 0 && data_snap_field(&in, "velocity", 3)) {
+		const double *u = data_snap_field(&in, "velocity", 3), *ty = data_snap_field(&in, "type", 1);
 		double l0 = 0.01, xmin = in.x[0], ymin = in.y[0], umax = 0, ext1 = 0;
-		const char *l0s = c->have_case ? kv_get(&c->casekv, "l0") : NULL;
+		const char *l0s = c->have_case ? data_case_get(&c->casekv, "l0") : NULL;
 		if (l0s)
 			l0 = atof(l0s);
-		for (int i = 0; i < in.n; i++) {
+		for (size_t i = 0; i < in.n; i++) {
 			xmin = fmin(xmin, in.x[i]);
 			ymin = fmin(ymin, in.y[i]);
 		}
 		int keep = 0;
 		char *sel = calloc((size_t)in.n, 1);
-		for (int i = 0; sel && i < in.n; i++) {
+		for (size_t i = 0; sel && i < in.n; i++) {
 			long ix = lround((in.x[i] - xmin) / l0), iy = lround((in.y[i] - ymin) / l0);
 			if (ix % 2 == 0 && iy % 2 == 0) {
 				sel[i] = 1;
@@ -841,18 +634,18 @@ static void write_select(struct ctx *c)
 		if (v) {
 			fprintf(v, "# vtk DataFile Version 3.0\nfig1: every other site of %s t=0\nASCII\n"
 				   "DATASET POLYDATA\nPOINTS %d double\n", p, keep);
-			for (int i = 0; i < in.n; i++)
+			for (size_t i = 0; i < in.n; i++)
 				if (sel[i])
 					fprintf(v, "%.10g %.10g 0\n", in.x[i], in.y[i]);
 			fprintf(v, "VERTICES %d %d\n", keep, 2 * keep);
 			for (int i = 0; i < keep; i++)
 				fprintf(v, "1 %d\n", i);
 			fprintf(v, "POINT_DATA %d\nSCALARS type int 1\nLOOKUP_TABLE default\n", keep);
-			for (int i = 0; i < in.n; i++)
+			for (size_t i = 0; i < in.n; i++)
 				if (sel[i])
 					fprintf(v, "%d\n", ty ? (int)ty[i] : 0);
 			fputs("VECTORS velocity double\n", v);
-			for (int i = 0; i < in.n; i++)
+			for (size_t i = 0; i < in.n; i++)
 				if (sel[i])
 					fprintf(v, "%.10g %.10g 0\n", u[3 * i], u[3 * i + 1]);
 			fclose(v);
@@ -865,7 +658,7 @@ static void write_select(struct ctx *c)
 				scale, umax, -ext1 - 3 * l0, -ext1 - 3 * l0, ext1 + 3 * l0, ext1 + 3 * l0, 0.3 * l0);
 		}
 		free(sel);
-		snap_free(&in);
+		data_snap_free(&in);
 	}
 
 	/* Fig. 7: six snapshots from t = 0 to equilibrium (results.json's time, else the
@@ -884,14 +677,14 @@ static void write_select(struct ctx *c)
 	fclose(f);
 
 	/* Fig. 8 data: surface particles and walls of the last snapshot. */
-	struct snap last;
+	struct data_snap last;
 	if (s.n && snap_read(s.path[s.n - 1], &last) == 0) {
-		const double *ty = snap_field(&last, "type", 1), *sf = snap_field(&last, "surface", 1);
+		const double *ty = data_snap_field(&last, "type", 1), *sf = data_snap_field(&last, "surface", 1);
 		FILE *a = open_out(c->data, "menisci_surface.dat"), *w = open_out(c->data, "menisci_walls.dat");
 		if (a && w) {
 			fprintf(a, "# x [m]  y [m]: surface fluid particles of %s (t = %g)\n", s.path[s.n - 1], last.t);
 			fputs("# x [m]  y [m]: wall particles\n", w);
-			for (int i = 0; i < last.n; i++) {
+			for (size_t i = 0; i < last.n; i++) {
 				int wall = ty && ty[i] > 0.5;
 				if (wall)
 					fprintf(w, "%.8g %.8g\n", last.x[i], last.y[i]);
@@ -903,7 +696,7 @@ static void write_select(struct ctx *c)
 			fclose(a);
 		if (w)
 			fclose(w);
-		snap_free(&last);
+		data_snap_free(&last);
 	}
 	snaps_free(&s);
 }
@@ -959,7 +752,7 @@ static void write_plot_data(struct ctx *c)
 	FILE *f = open_out(c->data, "droplet_fit.csv");
 	if (f) {
 		fputs("t,fit\n", f);  /* t [s], fitted x radius [m]; comma-separated like series.csv */
-		struct series s;
+		struct data_series s;
 		if (isfinite(fc) && isfinite(fA) && isfinite(fg) && isfinite(fw) && isfinite(fphi) && isfinite(t0) &&
 		    isfinite(t1) && t1 > t0) {
 			double tt[401], yy[401];
@@ -971,18 +764,18 @@ static void write_plot_data(struct ctx *c)
 			have_fit = 1;
 			crest = first_crest(tt, yy, 401);
 			sfmt(c->fit_source, sizeof c->fit_source, "the fit parameters of results.json");
-		} else if (csv_read(csv, &s) == 0) {
-			const double *t = series_col(&s, "t"), *y = series_col(&s, "fit_rx");
-			for (int i = 0; t && y && i < s.n; i++)
+		} else if (table_read(csv, &s) == 0) {
+			const double *t = data_series_col(&s, "t"), *y = data_series_col(&s, "fit_rx");
+			for (size_t i = 0; t && y && i < s.n; i++)
 				if (isfinite(t[i]) && isfinite(y[i])) {
 					fprintf(f, "%.10g,%.10g\n", t[i], y[i]);
 					have_fit = 1;
 				}
 			if (t && y)
-				crest = first_crest(t, y, s.n);
+				crest = first_crest(t, y, (int)s.n);
 			if (have_fit)
 				sfmt(c->fit_source, sizeof c->fit_source, "the judge's fitted curve (%s)", csv + strlen(c->out) + 1);
-			series_free(&s);
+			data_series_free(&s);
 		}
 		fclose(f);
 	}
@@ -1057,25 +850,25 @@ static void write_plot_data(struct ctx *c)
 		ch[k] = jnum(jkey(r, hk));
 	}
 	judge_data(c->out, BENCH[2], "_menisci.csv", csv, sizeof csv);
-	struct series m;
-	if ((!isfinite(cx[1]) || !isfinite(cy[1]) || !isfinite(cx[2]) || !isfinite(cy[2])) && csv_read(csv, &m) == 0) {
+	struct data_series m;
+	if ((!isfinite(cx[1]) || !isfinite(cy[1]) || !isfinite(cx[2]) || !isfinite(cy[2])) && table_read(csv, &m) == 0) {
 		/* the rows of the first run come first; the run column is text (NaN here), so
 		   take the last row before the time goes back */
-		const double *t = series_col(&m, "t");
+		const double *t = data_series_col(&m, "t");
 		int last = 0;
-		while (t && last + 1 < m.n && t[last + 1] > t[last])
+		while (t && (size_t)last + 1 < m.n && t[last + 1] > t[last])
 			last++;
 		static const char *const col[4][3] = {{"xc1", "xc2"}, {"yc1", "yc2"}, {"r1", "r2"}, {"h1", "h2"}};
 		double *dst[4] = {cx, cy, cr, ch};
 		for (int a = 0; a < 4; a++)
 			for (int k = 1; k <= 2; k++) {
-				const double *v = series_col(&m, col[a][k - 1]);
+				const double *v = data_series_col(&m, col[a][k - 1]);
 				if (v)
 					dst[a][k] = v[last];
 			}
 		sfmt(c->circle_source, sizeof c->circle_source, "the judge's last circle fit (%s)",
 		     csv + strlen(c->out) + 1);
-		series_free(&m);
+		data_series_free(&m);
 	} else if (isfinite(cx[1]))
 		sfmt(c->circle_source, sizeof c->circle_source, "results.json");
 	f = open_out(c->data, "capillary_rise.gp");
@@ -1262,8 +1055,9 @@ static void write_runs(FILE *f, const struct ctx *c)
 			for (int k = 0; k < nv; k++) {
 				char p[PATHLEN + 64], name[PATHLEN];
 				sfmt(p, sizeof p, "%s/%s/run.json", cd, v[k]);
-				struct json_object *o = json_object_from_file(p);
-				if (!o)
+				struct json_object *o;
+				struct mpf_error err = {0};
+				if (!exists(p) || said(data_json_read(p, &o, &err), &err))
 					continue;
 				sfmt(name, sizeof name, "%s/%s", cases[i], v[k]);
 				total += run_row(f, name, o, " (run.json)", 0);
@@ -1302,7 +1096,7 @@ static void write_table1(FILE *f, const struct ctx *c)
 		fprintf(f, "%s & \\texttt{", row[i].printed);
 		tex_text(f, row[i].key);
 		fputs("} = ", f);
-		tex_value(f, c->have_table1 ? kv_get(&c->table1, row[i].key) : NULL);
+		tex_value(f, c->have_table1 ? data_case_get(&c->table1, row[i].key) : NULL);
 		fputs(" & ", f);
 		const char *key = row[i].key;
 		if (strcmp(key, "table1_kappa") == 0)
@@ -1310,21 +1104,21 @@ static void write_table1(FILE *f, const struct ctx *c)
 		else if (strcmp(key, "table1_lambda") == 0)
 			key = "lambda";
 		fprintf(f, "%s = ", row[i].symbol);
-		tex_value(f, c->have_case ? kv_get(&c->casekv, key) : NULL);
+		tex_value(f, c->have_case ? data_case_get(&c->casekv, key) : NULL);
 		fprintf(f, " & %s \\\\\n", row[i].unit);
 	}
 	macro_end(f);
 
-	const char *rt = c->have_table1 ? kv_get(&c->table1, "reading") : NULL;
-	const char *rc = c->have_case ? kv_get(&c->casekv, "reading") : NULL;
+	const char *rt = c->have_table1 ? data_case_get(&c->table1, "reading") : NULL;
+	const char *rc = c->have_case ? data_case_get(&c->casekv, "reading") : NULL;
 	const char *rd = rc ? rc : rt;
-	double tk = c->have_table1 && kv_get(&c->table1, "table1_kappa") ? atof(kv_get(&c->table1, "table1_kappa")) : 100;
-	double tl = c->have_table1 && kv_get(&c->table1, "table1_lambda") ? atof(kv_get(&c->table1, "table1_lambda")) : 10000;
-	double kc = c->have_case && kv_get(&c->casekv, "kappa") ? atof(kv_get(&c->casekv, "kappa")) : NAN;
-	double lc = c->have_case && kv_get(&c->casekv, "lambda") ? atof(kv_get(&c->casekv, "lambda")) : NAN;
-	const char *dts = c->have_case ? kv_get(&c->casekv, "dt") : NULL;
+	double tk = c->have_table1 && data_case_get(&c->table1, "table1_kappa") ? atof(data_case_get(&c->table1, "table1_kappa")) : 100;
+	double tl = c->have_table1 && data_case_get(&c->table1, "table1_lambda") ? atof(data_case_get(&c->table1, "table1_lambda")) : 10000;
+	double kc = c->have_case && data_case_get(&c->casekv, "kappa") ? atof(data_case_get(&c->casekv, "kappa")) : NAN;
+	double lc = c->have_case && data_case_get(&c->casekv, "lambda") ? atof(data_case_get(&c->casekv, "lambda")) : NAN;
+	const char *dts = c->have_case ? data_case_get(&c->casekv, "dt") : NULL;
 	if (!dts && c->have_table1)
-		dts = kv_get(&c->table1, "dt");
+		dts = data_case_get(&c->table1, "dt");
 	double dt = dts ? atof(dts) : 0.001;  /* Table 1 */
 	macro_begin(f, "ReadingText");
 	if (rd && strcmp(rd, "N") == 0)
@@ -1341,9 +1135,9 @@ static void write_table1(FILE *f, const struct ctx *c)
 	fputs("}; the droplet run's \\texttt{case.txt} says \\texttt{reading = ", f);
 	tex_text(f, rc);
 	fputs("}, \\texttt{kappa = ", f);
-	tex_text(f, c->have_case ? kv_get(&c->casekv, "kappa") : NULL);
+	tex_text(f, c->have_case ? data_case_get(&c->casekv, "kappa") : NULL);
 	fputs("}, \\texttt{lambda = ", f);
-	tex_text(f, c->have_case ? kv_get(&c->casekv, "lambda") : NULL);
+	tex_text(f, c->have_case ? data_case_get(&c->casekv, "lambda") : NULL);
 	fputs("}.", f);
 	if (rd && isfinite(kc) && isfinite(lc)) {
 		int n = strcmp(rd, "N") == 0;
@@ -1361,7 +1155,7 @@ static void write_table1(FILE *f, const struct ctx *c)
 		fputs("\\texttt{", f);
 		tex_text(f, choice[i]);
 		fputs("} & ", f);
-		tex_value(f, c->have_case ? kv_get(&c->casekv, choice[i]) : NULL);
+		tex_value(f, c->have_case ? data_case_get(&c->casekv, choice[i]) : NULL);
 		fputs(" \\\\\n", f);
 	}
 	macro_end(f);
@@ -1555,11 +1349,11 @@ static void write_sentences(FILE *f, struct ctx *c)
 	/* energy and momentum of the droplet run, from its series.csv */
 	char path[PATHLEN + 16];
 	sfmt(path, sizeof path, "%s/series.csv", c->dir_drop);
-	struct series s;
+	struct data_series s;
 	macro_begin(f, "EnergySentence");
-	if (c->dir_drop[0] && csv_read(path, &s) == 0) {
-		const double *t = series_col(&s, "t"), *et = series_col(&s, "etotal"), *em = series_col(&s, "emech");
-		const double *px = series_col(&s, "px"), *py = series_col(&s, "py"), *lz = series_col(&s, "lz");
+	if (c->dir_drop[0] && series_read(path, &s) == 0) {
+		const double *t = data_series_col(&s, "t"), *et = data_series_col(&s, "etotal"), *em = data_series_col(&s, "emech");
+		const double *px = data_series_col(&s, "px"), *py = data_series_col(&s, "py"), *lz = data_series_col(&s, "lz");
 		int n = s.n;
 		if (t && et && n > 1) {
 			double rise = 0, lo = et[0];
@@ -1603,7 +1397,7 @@ static void write_sentences(FILE *f, struct ctx *c)
 			tex_num(f, ml, 3);
 			fputs("~kg\\,m/s (per unit depth).", f);
 		}
-		series_free(&s);
+		data_series_free(&s);
 	} else
 		fputs("No droplet-oscillation series.csv was found.", f);
 	macro_end(f);
@@ -1758,25 +1552,24 @@ int main(int argc, char **argv)
 	sfmt(c.table, sizeof c.table, "%s", table);
 	sfmt(c.data, sizeof c.data, "%s/figures/data", c.out);
 	sfmt(c.rep, sizeof c.rep, "%s/report", c.out);
-	if (mkdirs(c.data) || mkdirs(c.rep)) {
+	if (output_mkdirs(c.data) || output_mkdirs(c.rep)) {
 		fprintf(stderr, "report-values: cannot create %s or %s: %s\n", c.data, c.rep, strerror(errno));
 		return 1;
 	}
 
 	char p[PATHLEN + 16];
+	struct mpf_error err = {0};
 	sfmt(p, sizeof p, "%s/results.json", c.out);
 	if (!exists(p))
 		sfmt(c.res_status, sizeof c.res_status, "%s is missing", p);
-	else if (!(c.res = json_object_from_file(p)) || !json_object_is_type(c.res, json_type_object)) {
-		sfmt(c.res_status, sizeof c.res_status, "%s is unreadable: %s", p, json_util_get_last_err());
-		json_object_put(c.res);
-		c.res = NULL;
-	} else
+	else if (data_json_read(p, &c.res, &err))
+		sfmt(c.res_status, sizeof c.res_status, "%s", err.msg);
+	else
 		sfmt(c.res_status, sizeof c.res_status, "read from %s", p);
 	if (!c.res)
 		fprintf(stderr, "report-values: %s: the report shows n/a\n", c.res_status);
 
-	c.have_table1 = kv_load(&c.table1, c.table) == 0;
+	c.have_table1 = case_read(c.table, &c.table1) == 0;
 	pick_run(c.out, BENCH[0], 0, c.dir_drop, sizeof c.dir_drop);
 	pick_run(c.out, BENCH[1], 1, c.dir_press, sizeof c.dir_press);
 	pick_run(c.out, BENCH[2], 0, c.dir_rise, sizeof c.dir_rise);
@@ -1785,7 +1578,7 @@ int main(int argc, char **argv)
 	for (int i = 0; i < 3 && !c.have_case; i++)
 		if (dirs[i][0]) {
 			sfmt(p, sizeof p, "%s/case.txt", dirs[i]);
-			c.have_case = kv_load(&c.casekv, p) == 0;
+			c.have_case = case_read(p, &c.casekv) == 0;
 		}
 
 	write_select(&c);

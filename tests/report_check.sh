@@ -251,6 +251,7 @@ report_only "$M"
 rc=$?
 check "malformed results.json: the report still builds" test "$rc" -eq 0 -a -s "$M/report.pdf"
 check "malformed results.json: page one says it is unreadable" has "$(page1 "$M")" "unreadable"
+check "malformed results.json: the message gives the line (libdata's reader)" has "$(page1 "$M")" ":1: unreadable JSON"
 E=$tmp/empty
 mkdir -p "$E"
 build "$E"

@@ -235,10 +235,10 @@ static void test_malformed(void **state)
 	struct data_run r;
 	memset(&err, 0, sizeof err);
 	p = tmp_write("run.json", "{\n  \"status\": \"ok\",\n  \"wall_s\": 1.5,\n  \"steps\": 5 6\n}\n");
-	expect_error(data_run_read(p, &r, &err), &err, p, ":4: not JSON");
+	expect_error(data_run_read(p, &r, &err), &err, p, ":4: unreadable JSON");
 	memset(&err, 0, sizeof err);
 	p = tmp_write("cut.json", "{\n  \"status\": \"ok\",\n");
-	expect_error(data_run_read(p, &r, &err), &err, p, ":3: not JSON");
+	expect_error(data_run_read(p, &r, &err), &err, p, ":3: unreadable JSON");
 	memset(&err, 0, sizeof err);
 	p = tmp_write("missing.json", "{}");
 	remove(p);
