@@ -77,7 +77,8 @@ test: $(TEST_BIN) $(B)/mpf $(B)/render
 # `make report`: out/report.pdf (pdflatex of report/report.tex). Both build from any
 # state of out/ (missing or failed results show as n/a or in red), so both always run.
 # O=DIR points them at another output folder.
-$(B)/report-values: $(B)/report/values.o $(B)/libdata.a $(B)/libsolver.a
+REPORT_OBJ := $(patsubst %.c,$(B)/%.o,$(wildcard report/*.c))
+$(B)/report-values: $(REPORT_OBJ) $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(DATA_LIBS)
 .PHONY: figures
 figures: $(B)/report-values $(B)/render

@@ -1,0 +1,225 @@
+/* report-values, common pieces: paths and folders, JSON access, the data files through
+   libdata, and the small writers of shell and gnuplot values. */
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "values.h"
+
+/* The paper's values (seed section 3: sigma from Eq. (12), Eq. (13), Eq. (14)) and the
+   reproduction band of the brief; results.json's own values win where it has them. */
+const char *const BENCH[3] = {"droplet_oscillation", "capillary_pressure", "capillary_rise"};
+const char *const BENCH_TITLE[3] = {"Droplet oscillation (Eq.~(12))", "Capillary pressure (Eq.~(13))",
+				    "Capillary rise (Eq.~(14))"};
+const double SIGMA_PAPER[3] = {0.044, 0.037, 0.041};
+const double BAND_LO = 0.033, BAND_HI = 0.048, RATIO_MAX = 1.25;
+
+/* snprintf that truncates quietly: names and paths here are far shorter than the buffers */
+int sfmt(char *dst, size_t cap, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	int n = vsnprintf(dst, cap, fmt, ap);
+	va_end(ap);
+	return n;
+}
+
+/* ------------------------------------------------------------------ small helpers */
+
+int exists(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) == 0;
+}
+
+FILE *open_out(const char *dir, const char *name)
+{
+	char p[PATHLEN];
+	sfmt(p, sizeof p, "%s/%s", dir, name);
+	FILE *f = fopen(p, "w");
+	if (!f)
+		fprintf(stderr, "report-values: cannot write %s: %s\n", p, strerror(errno));
+	return f;
+}
+
+static int cmp_str(const void *a, const void *b)
+{
+	return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Sorted names of the entries of dir (no dot files); NULL-terminated, malloc'd. */
+char **list_dir(const char *dir, int *n)
+{
+	*n = 0;
+	DIR *d = opendir(dir);
+	if (!d)
+		return NULL;
+	char **v = NULL;
+	int cap = 0;
+	struct dirent *e;
+	while ((e = readdir(d))) {
+		if (e->d_name[0] == '.')
+			continue;
+		if (*n + 2 > cap) {
+			cap = cap ? 2 * cap : 16;
+			char **w = realloc(v, (size_t)cap * sizeof *w);
+			if (!w)
+				break;
+			v = w;
+		}
+		v[(*n)++] = strdup(e->d_name);
+		v[*n] = NULL;
+	}
+	closedir(d);
+	if (v)
+		qsort(v, (size_t)*n, sizeof *v, cmp_str);
+	return v;
+}
+
+void free_list(char **v, int n)
+{
+	for (int i = 0; i < n; i++)
+		free(v[i]);
+	free(v);
+}
+
+/* ------------------------------------------------------------------ JSON access */
+
+struct json_object *jkey(struct json_object *o, const char *key)
+{
+	struct json_object *v = NULL;
+	if (o && json_object_is_type(o, json_type_object) && json_object_object_get_ex(o, key, &v))
+		return v;
+	return NULL;
+}
+
+/* o.a.b.c for keys without dots */
+struct json_object *jpath(struct json_object *o, const char *path)
+{
+	char buf[256];
+	sfmt(buf, sizeof buf, "%s", path);
+	char *save = NULL;
+	for (char *k = strtok_r(buf, ".", &save); k && o; k = strtok_r(NULL, ".", &save))
+		o = jkey(o, k);
+	return o;
+}
+
+/* A number, or NaN for null, missing, or anything that is not a finite number. */
+double jnum(struct json_object *o)
+{
+	if (!o)
+		return NAN;
+	if (json_object_is_type(o, json_type_double) || json_object_is_type(o, json_type_int))
+		return json_object_get_double(o);
+	if (json_object_is_type(o, json_type_string)) {
+		const char *s = json_object_get_string(o);
+		char *end;
+		double v = strtod(s, &end);
+		return end != s && *end == 0 ? v : NAN;
+	}
+	return NAN;
+}
+
+/* The first of several candidate keys that holds a number. */
+double jnum_any(struct json_object *o, const char *const *keys)
+{
+	for (; *keys; keys++) {
+		double v = jnum(jpath(o, *keys));
+		if (isfinite(v))
+			return v;
+	}
+	return NAN;
+}
+
+/* 1 true, 0 false, -1 missing or not a boolean */
+int jbool(struct json_object *o)
+{
+	if (o && json_object_is_type(o, json_type_boolean))
+		return json_object_get_boolean(o);
+	return -1;
+}
+
+const char *jstr(struct json_object *o)
+{
+	return o && json_object_is_type(o, json_type_string) ? json_object_get_string(o) : NULL;
+}
+
+/* Array of numbers into v (NaN for non-numbers); returns the count, at most cap. */
+int jnums(struct json_object *o, double *v, int cap)
+{
+	if (!o || !json_object_is_type(o, json_type_array))
+		return 0;
+	int n = (int)json_object_array_length(o);
+	if (n > cap)
+		n = cap;
+	for (int i = 0; i < n; i++)
+		v[i] = jnum(json_object_array_get_idx(o, (size_t)i));
+	return n;
+}
+
+/* ------------------------------------------------------------------ data files (libdata) */
+
+/* A file that is there but malformed is said on stderr (figures.log) and treated as
+   missing: the report must build from any state. */
+int said(int st, const struct mpf_error *err)
+{
+	if (st && strstr(err->msg, "cannot open") == NULL)
+		fprintf(stderr, "report-values: %s\n", err->msg);
+	return st ? -1 : 0;
+}
+
+/* series.csv (strict), the judge's tables (comments, text as NaN): 0 if it has rows */
+int series_read(const char *path, struct data_series *s)
+{
+	struct mpf_error err = {0};
+	if (said(data_series_read(path, s, &err), &err))
+		return -1;
+	return s->n > 0 ? 0 : (data_series_free(s), -1);
+}
+
+int table_read(const char *path, struct data_series *s)
+{
+	struct mpf_error err = {0};
+	if (said(data_table_read(path, s, &err), &err))
+		return -1;
+	return s->n > 0 ? 0 : (data_series_free(s), -1);
+}
+
+int snap_read(const char *path, struct data_snap *s)
+{
+	struct mpf_error err = {0};
+	return said(data_snap_read(path, s, &err), &err);
+}
+
+/* table1.ini and case.txt through the solver's case parser */
+int case_read(const char *path, struct data_case *dc)
+{
+	struct mpf_error err = {0};
+	return said(data_case_read(path, dc, &err), &err);
+}
+
+void sh_quote(FILE *f, const char *s)
+{
+	fputc('\'', f);
+	for (; *s; s++)
+		if (*s == '\'')
+			fputs("'\\''", f);
+		else
+			fputc(*s, f);
+	fputc('\'', f);
+}
+
+void gp_num(FILE *f, const char *name, double v)
+{
+	/* gnuplot reads these with `load`: a have_ flag for each value that may be missing */
+	fprintf(f, "have_%s = %d\n%s = %.10g\n", name, isfinite(v) ? 1 : 0, name, isfinite(v) ? v : 0.0);
+}
+
+struct json_object *bench(const struct ctx *c, int b)
+{
+	return jpath(jkey(c->res, "benchmarks"), BENCH[b]);
+}

@@ -1,0 +1,196 @@
+/* report-values, figure data: the scalars and columns the gnuplot scripts read
+   (figures/data/NAME.gp, .dat, .csv), from results.json and the judge's tables. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "values.h"
+
+/* the gnuplot scalars and columns */
+/* The judge's figure data OUT/data/<data_name><suffix>: <bench><suffix> if there,
+   else the first file (in name order) ending in suffix; "" if none. */
+static void judge_data(const char *out, const char *benchname, const char *suffix, char *path, size_t cap)
+{
+	char dir[PATHLEN];
+	sfmt(dir, sizeof dir, "%s/data", out);
+	sfmt(path, cap, "%s/%s%s", dir, benchname, suffix);
+	if (exists(path))
+		return;
+	path[0] = 0;
+	int n;
+	char **v = list_dir(dir, &n);
+	size_t ls = strlen(suffix);
+	for (int i = 0; i < n && !path[0]; i++) {
+		size_t l = strlen(v[i]);
+		if (l > ls && strcmp(v[i] + l - ls, suffix) == 0)
+			sfmt(path, cap, "%s/%s", dir, v[i]);
+	}
+	free_list(v, n);
+}
+
+/* The first local maximum of y (a crest of the fitted curve), NaN if none. */
+static double first_crest(const double *t, const double *y, int n)
+{
+	for (int i = 1; i + 1 < n; i++)
+		if (isfinite(y[i - 1]) && isfinite(y[i]) && isfinite(y[i + 1]) && y[i] >= y[i - 1] && y[i] > y[i + 1])
+			return t[i];
+	return NAN;
+}
+
+void write_plot_data(struct ctx *c)
+{
+	struct json_object *d = bench(c, 0), *p = bench(c, 1), *r = bench(c, 2);
+	/* Fig. 3: the fitted curve over its window, sampled from the parameters when
+	   results.json has them (c + A exp(-gamma t) cos(omega t + phi)), else the judge's
+	   own curve (out/data/droplet_oscillation_rx.csv, column fit_rx). */
+	double fc = jnum(jkey(d, "c")), fA = jnum(jkey(d, "A")), fg = jnum(jkey(d, "gamma"));
+	double fw = jnum(jkey(d, "omega")), fphi = jnum(jkey(d, "phi"));
+	double t0 = jnum(jkey(d, "fit_t0")), t1 = jnum(jkey(d, "fit_t1"));
+	double win[2];
+	if ((!isfinite(t0) || !isfinite(t1)) &&
+	    jnums(jpath(c->res, "subset_detail.droplet_oscillation.fit_window"), win, 2) == 2)
+		t0 = win[0], t1 = win[1];
+	int have_fit = 0;
+	double crest = NAN;
+	char csv[PATHLEN + 32];
+	judge_data(c->out, BENCH[0], "_rx.csv", csv, sizeof csv);
+	FILE *f = open_out(c->data, "droplet_fit.csv");
+	if (f) {
+		fputs("t,fit\n", f);  /* t [s], fitted x radius [m]; comma-separated like series.csv */
+		struct data_series s;
+		if (isfinite(fc) && isfinite(fA) && isfinite(fg) && isfinite(fw) && isfinite(fphi) && isfinite(t0) &&
+		    isfinite(t1) && t1 > t0) {
+			double tt[401], yy[401];
+			for (int i = 0; i <= 400; i++) {
+				tt[i] = t0 + (t1 - t0) * i / 400;
+				yy[i] = fc + fA * exp(-fg * tt[i]) * cos(fw * tt[i] + fphi);
+				fprintf(f, "%.10g,%.10g\n", tt[i], yy[i]);
+			}
+			have_fit = 1;
+			crest = first_crest(tt, yy, 401);
+			sfmt(c->fit_source, sizeof c->fit_source, "the fit parameters of results.json");
+		} else if (table_read(csv, &s) == 0) {
+			const double *t = data_series_col(&s, "t"), *y = data_series_col(&s, "fit_rx");
+			for (size_t i = 0; t && y && i < s.n; i++)
+				if (isfinite(t[i]) && isfinite(y[i])) {
+					fprintf(f, "%.10g,%.10g\n", t[i], y[i]);
+					have_fit = 1;
+				}
+			if (t && y)
+				crest = first_crest(t, y, (int)s.n);
+			if (have_fit)
+				sfmt(c->fit_source, sizeof c->fit_source, "the judge's fitted curve (%s)", csv + strlen(c->out) + 1);
+			data_series_free(&s);
+		}
+		fclose(f);
+	}
+	f = open_out(c->data, "droplet.gp");
+	if (f) {
+		fputs("# written by report-values from results.json: the damped-sinusoid fit\n", f);
+		fprintf(f, "have_fit = %d\n", have_fit);
+		gp_num(f, "fit_t0", t0);
+		gp_num(f, "fit_t1", t1);
+		gp_num(f, "fit_period", jnum(jkey(d, "period")));
+		gp_num(f, "crest", crest);
+		double R = jnum_any(d, (const char *const[]){"R", "radius_equivalent", NULL});
+		gp_num(f, "R", R);
+		if (!isfinite(R))
+			R = 0.3;   /* seed section 3.1 */
+		/* Eq. (12) with the paper's sigma, rho = rho0 = 1 (Table 1: m / l0^2) */
+		fprintf(f, "sigma_paper = %.6g\ntau_paper = %.10g\n", SIGMA_PAPER[0],
+			2 * PI * sqrt(R * R * R / (6 * SIGMA_PAPER[0])));
+		fclose(f);
+	}
+	f = open_out(c->data, "capillary_pressure.dat");
+	int npts = 0;
+	if (f) {
+		double R[64], P[64], E[64], M[64];
+		int n = jnums(jkey(p, "radii"), R, 64), np = jnums(jkey(p, "p_in"), P, 64);
+		int ne = jnums(jkey(p, "p_in_err"), E, 64), nm = jnums(jkey(p, "p_mech"), M, 64);
+		if (np < n)
+			n = np;
+		/* p_mech: the interior mechanical (virial) pressure, NaN when absent */
+		fputs("# 1/R [1/m]  P_in [N/m]  P_in error [N/m]  R [m]  P_mech [N/m]\n", f);
+		for (int i = 0; i < n; i++)
+			if (isfinite(R[i]) && R[i] > 0 && isfinite(P[i])) {
+				fprintf(f, "%.10g %.10g %.10g %.10g %.10g\n", 1 / R[i], P[i],
+					i < ne && isfinite(E[i]) ? E[i] : 0.0, R[i], i < nm ? M[i] : NAN);
+				npts++;
+			}
+		fclose(f);
+	}
+	f = open_out(c->data, "capillary_pressure.gp");
+	if (f) {
+		fputs("# written by report-values from results.json: the Young-Laplace fit\n", f);
+		fprintf(f, "npts = %d\n", npts);
+		gp_num(f, "sigma", jnum(jkey(p, "sigma")));
+		gp_num(f, "intercept", jnum(jkey(p, "intercept")));
+		gp_num(f, "sigma_mech", jnum(jkey(p, "sigma_mech")));
+		gp_num(f, "intercept_mech", jnum(jkey(p, "intercept_mech")));
+		fprintf(f, "sigma_paper = %.6g\n", SIGMA_PAPER[1]);
+		fclose(f);
+	}
+	/* Fig. 8: circle centres and radii from results.json where it has them, else the
+	   judge's last circle fit of the first realisation (data/capillary_rise_menisci.csv:
+	   run,t,h1,h2,r1,r2,xc1,yc1,xc2,yc2,...) */
+	double cx[3] = {NAN, NAN, NAN}, cy[3] = {NAN, NAN, NAN}, cr[3] = {NAN, NAN, NAN}, ch[3] = {NAN, NAN, NAN};
+	for (int k = 1; k <= 2; k++) {
+		char kx[3][4][24];
+		const char *kp[3][5];
+		static const char *const fmt[3][4] = {{"circle%d_xc", "xc%d", "x%d_c", "c%d_x"},
+						      {"circle%d_yc", "yc%d", "y%d_c", "c%d_y"},
+						      {"circle%d_r", "r%d", "R%d", "circle%d_R"}};
+		for (int a = 0; a < 3; a++) {
+			for (int b = 0; b < 4; b++) {
+				sfmt(kx[a][b], sizeof kx[a][b], fmt[a][b], k);
+				kp[a][b] = kx[a][b];
+			}
+			kp[a][4] = NULL;
+		}
+		char hk[8];
+		sfmt(hk, sizeof hk, "h%d", k);
+		cx[k] = jnum_any(r, kp[0]);
+		cy[k] = jnum_any(r, kp[1]);
+		cr[k] = jnum_any(r, kp[2]);
+		ch[k] = jnum(jkey(r, hk));
+	}
+	judge_data(c->out, BENCH[2], "_menisci.csv", csv, sizeof csv);
+	struct data_series m;
+	if ((!isfinite(cx[1]) || !isfinite(cy[1]) || !isfinite(cx[2]) || !isfinite(cy[2])) && table_read(csv, &m) == 0) {
+		/* the rows of the first run come first; the run column is text (NaN here), so
+		   take the last row before the time goes back */
+		const double *t = data_series_col(&m, "t");
+		int last = 0;
+		while (t && (size_t)last + 1 < m.n && t[last + 1] > t[last])
+			last++;
+		static const char *const col[4][3] = {{"xc1", "xc2"}, {"yc1", "yc2"}, {"r1", "r2"}, {"h1", "h2"}};
+		double *dst[4] = {cx, cy, cr, ch};
+		for (int a = 0; a < 4; a++)
+			for (int k = 1; k <= 2; k++) {
+				const double *v = data_series_col(&m, col[a][k - 1]);
+				if (v)
+					dst[a][k] = v[last];
+			}
+		sfmt(c->circle_source, sizeof c->circle_source, "the judge's last circle fit (%s)",
+		     csv + strlen(c->out) + 1);
+		data_series_free(&m);
+	} else if (isfinite(cx[1]))
+		sfmt(c->circle_source, sizeof c->circle_source, "results.json");
+	f = open_out(c->data, "capillary_rise.gp");
+	if (f) {
+		fputs("# written by report-values: the fitted menisci (results.json or data/capillary_rise_menisci.csv)\n", f);
+		for (int k = 1; k <= 2; k++) {
+			char name[16];
+			sfmt(name, sizeof name, "c%d_x", k);
+			gp_num(f, name, cx[k]);
+			sfmt(name, sizeof name, "c%d_y", k);
+			gp_num(f, name, cy[k]);
+			sfmt(name, sizeof name, "c%d_r", k);
+			gp_num(f, name, cr[k]);
+			sfmt(name, sizeof name, "h%d", k);
+			gp_num(f, name, ch[k]);
+		}
+		gp_num(f, "dh", jnum(jkey(r, "h1_minus_h2")));
+		fclose(f);
+	}
+}

@@ -1,0 +1,125 @@
+/* report-values, sentences: the generated prose of the report (what was measured,
+   how it compares, energy and momentum of the droplet run). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "values.h"
+
+/* Sentences about the figures, driven by the data. */
+void write_sentences(FILE *f, struct ctx *c)
+{
+	struct json_object *d = bench(c, 0), *p = bench(c, 1), *r = bench(c, 2);
+	double R = jnum_any(d, (const char *const[]){"R", "radius_equivalent", NULL});
+	double Ru = isfinite(R) ? R : 0.3;
+	double T = jnum(jkey(d, "period"));
+	double taup = 2 * PI * sqrt(Ru * Ru * Ru / (6 * SIGMA_PAPER[0]));
+	macro_begin(f, "DropletSentence");
+	fputs("Our fitted period is $\\tau = $ ", f);
+	tex_num(f, T, 4);
+	fputs("~s (damping rate $\\gamma = $ ", f);
+	tex_num(f, jnum(jkey(d, "gamma")), 3);
+	fputs("~1/s, fit over $t \\in [$", f);
+	tex_num(f, jnum(jkey(d, "fit_t0")), 3);
+	fputs(", ", f);
+	tex_num(f, jnum(jkey(d, "fit_t1")), 3);
+	fputs("$]$~s), giving $\\sigma = $ ", f);
+	tex_num(f, c->sigma[0], 3);
+	fprintf(f, "~N/m; the paper's $\\sigma = %g$ implies $\\tau = %.3f$~s by Eq.~(12) for $R = %g$~m", SIGMA_PAPER[0],
+		taup, Ru);
+	if (isfinite(T) && T > 0)
+		fprintf(f, " (our period is %.2f times that)", T / taup);
+	fputs(".", f);
+	macro_end(f);
+
+	macro_begin(f, "PressureSentence");
+	fputs("Our Young--Laplace fit gives $\\sigma = $ ", f);
+	tex_num(f, c->sigma[1], 3);
+	fputs(" $\\pm$ ", f);
+	tex_num(f, c->sigma_err[1], 2);
+	fputs("~N/m with intercept ", f);
+	tex_num(f, jnum(jkey(p, "intercept")), 3);
+	fputs(" $\\pm$ ", f);
+	tex_num(f, jnum(jkey(p, "intercept_err")), 2);
+	fprintf(f, "~N/m; the paper's line $\\sigma = %g$ passes through the origin", SIGMA_PAPER[1]);
+	if (isfinite(c->sigma[1]))
+		fprintf(f, " (our slope is %.2f times the paper's)", c->sigma[1] / SIGMA_PAPER[1]);
+	fputs(".", f);
+	macro_end(f);
+
+	macro_begin(f, "RiseSentence");
+	fputs("At equilibrium our $h_1 - h_2 = $ ", f);
+	tex_num(f, jnum(jkey(r, "h1_minus_h2")), 3);
+	fputs("~m with $R_1 = $ ", f);
+	tex_num(f, jnum_any(r, (const char *const[]){"r1", "R1", "circle1_r", NULL}), 3);
+	fputs("~m and $R_2 = $ ", f);
+	tex_num(f, jnum_any(r, (const char *const[]){"r2", "R2", "circle2_r", NULL}), 3);
+	fputs("~m, giving $\\sigma = $ ", f);
+	tex_num(f, c->sigma[2], 3);
+	fputs("~N/m by Eq.~(14); the paper has $h_1 - h_2 = 0.54$~m, $R_1 = 0.06$~m, $R_2 = 0.30$~m, "
+	      "$\\sigma = 0.041$~N/m.", f);
+	macro_end(f);
+
+	/* energy and momentum of the droplet run, from its series.csv */
+	char path[PATHLEN + 16];
+	sfmt(path, sizeof path, "%s/series.csv", c->dir_drop);
+	struct data_series s;
+	macro_begin(f, "EnergySentence");
+	if (c->dir_drop[0] && series_read(path, &s) == 0) {
+		const double *t = data_series_col(&s, "t"), *et = data_series_col(&s, "etotal"), *em = data_series_col(&s, "emech");
+		const double *px = data_series_col(&s, "px"), *py = data_series_col(&s, "py"), *lz = data_series_col(&s, "lz");
+		int n = s.n;
+		if (t && et && n > 1) {
+			double rise = 0, lo = et[0];
+			for (int i = 1; i < n; i++) {
+				lo = fmin(lo, et[i]);
+				rise = fmax(rise, et[i] - lo);
+			}
+			fputs("From $t = 0$ to ", f);
+			tex_num(f, t[n - 1], 3);
+			fputs("~s the total energy $E_\\mathrm{kin} + E_P + E_s + E_g + $ dissipated went from ", f);
+			tex_num(f, et[0], 5);
+			fputs(" to ", f);
+			tex_num(f, et[n - 1], 5);
+			fputs("~J/m (", f);
+			tex_num(f, 100 * (et[n - 1] - et[0]) / fabs(et[0]), 3);
+			fputs("\\,\\%; largest rise above its running minimum ", f);
+			tex_num(f, rise, 3);
+			fputs("~J/m)", f);
+			if (em) {
+				double erise = 0, elo = em[0];
+				for (int i = 1; i < n; i++) {
+					elo = fmin(elo, em[i]);
+					erise = fmax(erise, em[i] - elo);
+				}
+				fputs("; the mechanical energy rose by at most ", f);
+				tex_num(f, erise, 3);
+				fputs("~J/m above its running minimum", f);
+			}
+			fputs(".", f);
+		} else
+			fputs("The droplet's series.csv has no energy columns.", f);
+		if (px && py && lz) {
+			double mp = 0, ml = 0;
+			for (int i = 0; i < n; i++) {
+				mp = fmax(mp, fmax(fabs(px[i]), fabs(py[i])));
+				ml = fmax(ml, fabs(lz[i]));
+			}
+			fputs(" The largest $|p_x|, |p_y|$ was ", f);
+			tex_num(f, mp, 3);
+			fputs("~kg/s and the largest $|L_z|$ ", f);
+			tex_num(f, ml, 3);
+			fputs("~kg\\,m/s (per unit depth).", f);
+		}
+		data_series_free(&s);
+	} else
+		fputs("No droplet-oscillation series.csv was found.", f);
+	macro_end(f);
+	macro_text(f, "FitSource", c->fit_source[0] ? c->fit_source
+						 : "none (results.json has no fit parameters and out/data no fitted curve)");
+	macro_text(f, "CircleSource", c->circle_source[0] ? c->circle_source
+						       : "none (no circle fits in results.json or out/data)");
+	macro_text(f, "DropDir", c->dir_drop[0] ? c->dir_drop + strlen(c->out) + 1 : "none");
+	macro_text(f, "PressDir", c->dir_press[0] ? c->dir_press + strlen(c->out) + 1 : "none");
+	macro_text(f, "RiseDir", c->dir_rise[0] ? c->dir_rise + strlen(c->out) + 1 : "none");
+}

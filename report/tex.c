@@ -1,0 +1,289 @@
+/* report-values, LaTeX: text and numbers made safe for LaTeX, macros, and values.tex
+   itself (write_values calls the table and sentence writers). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "values.h"
+
+/* ------------------------------------------------------------------ LaTeX output */
+
+/* Text with the LaTeX specials escaped, line breaks allowed after / _ = , and the
+   UTF-8 characters a results file is likely to hold mapped to LaTeX; any other
+   non-ASCII character becomes '?', so that no input can break the build. */
+void tex_text(FILE *f, const char *s)
+{
+	static const struct {
+		unsigned cp;
+		const char *tex;
+	} map[] = {
+		{0x3c3, "$\\sigma$"}, {0x3ba, "$\\kappa$"}, {0x3bb, "$\\lambda$"}, {0x3bc, "$\\mu$"},
+		{0x3b3, "$\\gamma$"}, {0x3c9, "$\\omega$"}, {0x3c6, "$\\phi$"}, {0x3c0, "$\\pi$"},
+		{0x3c1, "$\\rho$"}, {0x3b5, "$\\varepsilon$"}, {0x3c4, "$\\tau$"}, {0x394, "$\\Delta$"},
+		{0x2264, "$\\le$"}, {0x2265, "$\\ge$"}, {0xb1, "$\\pm$"}, {0xd7, "$\\times$"},
+		{0x2212, "$-$"}, {0x2013, "--"}, {0x2014, "---"}, {0x2026, "\\ldots{}"}, {0xb0, "$^\\circ$"},
+		{0xb2, "$^2$"}, {0xb3, "$^3$"}, {0xb7, "$\\cdot$"}, {0x2248, "$\\approx$"},
+		{0x2260, "$\\ne$"}, {0x2192, "$\\to$"}, {0x221e, "$\\infty$"}, {0x2018, "`"}, {0x2019, "'"},
+		{0x201c, "``"}, {0x201d, "''"}, {0x2032, "$'$"},
+	};
+	if (!s) {
+		fputs("n/a", f);
+		return;
+	}
+	const unsigned char *p = (const unsigned char *)s;
+	while (*p) {
+		unsigned c = *p;
+		if (c >= 0x80) {
+			unsigned cp = 0;
+			int len = c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc0 ? 2 : 1;
+			cp = len == 1 ? c : c & (0x3f >> (len - 1));
+			int k = 1;
+			for (; k < len && (p[k] & 0xc0) == 0x80; k++)
+				cp = (cp << 6) | (p[k] & 0x3f);
+			const char *t = "?";
+			for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+				if (map[i].cp == cp)
+					t = map[i].tex;
+			fputs(t, f);
+			p += k;
+			continue;
+		}
+		switch (c) {
+		case '\\': fputs("\\textbackslash{}", f); break;
+		case '{': case '}': case '$': case '&': case '#': case '%':
+			fprintf(f, "\\%c", c);
+			break;
+		case '_': fputs("\\_\\allowbreak{}", f); break;
+		case '^': fputs("\\textasciicircum{}", f); break;
+		case '~': fputs("\\textasciitilde{}", f); break;
+		case '<': fputs("\\textless{}", f); break;
+		case '>': fputs("\\textgreater{}", f); break;
+		case '|': fputs("\\textbar{}", f); break;
+		case '"': fputs("\\textquotedbl{}", f); break;
+		case '/': fputs("/\\allowbreak{}", f); break;
+		case '=': fputs("=\\allowbreak{}", f); break;
+		case '\n': case '\r': case '\t': fputc(' ', f); break;
+		default:
+			if (c >= 0x20)
+				fputc((int)c, f);
+		}
+		p++;
+	}
+}
+
+/* A number in math mode with `digits` significant digits, "n/a" when not finite. */
+void tex_num(FILE *f, double v, int digits)
+{
+	if (!isfinite(v)) {
+		fputs("n/a", f);
+		return;
+	}
+	char b[64];
+	sfmt(b, sizeof b, "%.*g", digits, v);
+	char *e = strchr(b, 'e');
+	if (!e) {
+		fprintf(f, "$%s$", b);
+		return;
+	}
+	*e = 0;
+	int ex = atoi(e + 1);
+	if (strcmp(b, "1") == 0)
+		fprintf(f, "$10^{%d}$", ex);
+	else if (strcmp(b, "-1") == 0)
+		fprintf(f, "$-10^{%d}$", ex);
+	else
+		fprintf(f, "$%s\\times10^{%d}$", b, ex);
+}
+
+/* A value of a key = value file: a number as tex_num (case.txt writes %.17g), else text. */
+void tex_value(FILE *f, const char *s)
+{
+	char *end;
+	double v = s ? strtod(s, &end) : NAN;
+	if (s && end != s && *end == 0)
+		tex_num(f, v, 6);
+	else
+		tex_text(f, s);
+}
+
+/* Any JSON value as short text: numbers as tex_num, arrays of up to 8 items. */
+void tex_json(FILE *f, struct json_object *o)
+{
+	if (!o) {
+		fputs("n/a", f);
+		return;
+	}
+	switch (json_object_get_type(o)) {
+	case json_type_null: fputs("n/a", f); break;
+	case json_type_boolean: fputs(json_object_get_boolean(o) ? "yes" : "no", f); break;
+	case json_type_double:
+	case json_type_int: tex_num(f, json_object_get_double(o), 4); break;
+	case json_type_string: tex_text(f, json_object_get_string(o)); break;
+	case json_type_array: {
+		size_t n = json_object_array_length(o);
+		fputc('[', f);
+		for (size_t i = 0; i < n && i < 8; i++) {
+			if (i)
+				fputs(", ", f);
+			tex_json(f, json_object_array_get_idx(o, i));
+		}
+		if (n > 8)
+			fprintf(f, ", \\ldots{} (%zu)", n);
+		fputc(']', f);
+		break;
+	}
+	case json_type_object: {
+		int first = 1;
+		fputc('(', f);
+		json_object_object_foreach(o, k, v) {
+			fputs(first ? "" : "; ", f);
+			first = 0;
+			tex_text(f, k);
+			fputs(" = ", f);
+			tex_json(f, v);
+		}
+		fputc(')', f);
+		break;
+	}
+	}
+}
+
+void macro_begin(FILE *f, const char *name)
+{
+	fprintf(f, "\\newcommand\\%s{", name);
+}
+
+void macro_end(FILE *f)
+{
+	fputs("}\n", f);
+}
+
+void macro_text(FILE *f, const char *name, const char *s)
+{
+	macro_begin(f, name);
+	tex_text(f, s);
+	macro_end(f);
+}
+
+void macro_num(FILE *f, const char *name, double v, int digits)
+{
+	macro_begin(f, name);
+	tex_num(f, v, digits);
+	macro_end(f);
+}
+
+/* "pass", "fail" or "unknown", for \ifstate tests in report.tex */
+static const char *state(int b)
+{
+	return b > 0 ? "pass" : b == 0 ? "fail" : "unknown";
+}
+
+static void write_list(FILE *f, const char *name, struct json_object *a, const char *empty)
+{
+	macro_begin(f, name);
+	size_t n = a && json_object_is_type(a, json_type_array) ? json_object_array_length(a) : 0;
+	if (n > 6) {  /* a long list as one small paragraph, so that page one keeps it */
+		fprintf(f, "(%zu) {\\small ", n);
+		for (size_t i = 0; i < n; i++) {
+			fputs(i ? "; " : "", f);
+			tex_json(f, json_object_array_get_idx(a, i));
+		}
+		fputs(".}", f);
+	} else if (n) {
+		fputs("\\begin{itemize}\\setlength\\itemsep{0pt}\n", f);
+		for (size_t i = 0; i < n; i++) {
+			fputs("\\item ", f);
+			tex_json(f, json_object_array_get_idx(a, i));
+			fputc('\n', f);
+		}
+		fputs("\\end{itemize}", f);
+	} else
+		fputs(empty, f);
+	macro_end(f);
+}
+
+void write_values(struct ctx *c)
+{
+	FILE *f = open_out(c->rep, "values.tex");
+	if (!f)
+		return;
+	fputs("% written by report-values from results.json, the run folders and table1.ini\n", f);
+	macro_text(f, "ResultsStatus", c->res_status);
+	fprintf(f, "\\newcommand\\HaveResults{%d}\n", c->res ? 1 : 0);
+	struct json_object *pv = jkey(c->res, "provenance");
+	macro_begin(f, "Commit");
+	tex_json(f, jkey(pv, "commit"));
+	if (jbool(jkey(pv, "uncommitted_changes")) == 1)
+		fputs(" (with uncommitted changes)", f);
+	macro_end(f);
+	macro_begin(f, "Compiler");
+	tex_json(f, jkey(pv, "compiler"));
+	macro_end(f);
+	macro_begin(f, "RunDate");
+	tex_json(f, jkey(pv, "date"));
+	macro_end(f);
+	macro_begin(f, "Cores");
+	tex_json(f, jkey(pv, "cores"));
+	macro_end(f);
+	macro_begin(f, "Subset");
+	tex_json(f, jkey(c->res, "subset"));
+	macro_end(f);
+
+	struct json_object *g = jkey(c->res, "gate");
+	struct json_object *rp = jkey(g, "reproduction"), *rg = jkey(g, "regression");
+	const char *verdict = jstr(jkey(rp, "verdict"));
+	int rpass = jbool(jkey(rp, "pass"));
+	if (rpass < 0 && verdict)
+		rpass = strcmp(verdict, "REPRODUCED") == 0;
+	macro_text(f, "ReproVerdict", verdict ? verdict : rpass == 1 ? "REPRODUCED" : rpass == 0 ? "NOT REPRODUCED"
+												 : "NO VERDICT");
+	macro_text(f, "ReproState", state(rpass));
+	write_list(f, "ReproReasons", jkey(rp, "reasons"), "none given.");
+	int gpass = jbool(jkey(rg, "pass"));
+	macro_text(f, "GateState", state(gpass));
+	write_list(f, "GateFailures", jkey(rg, "failures"), gpass == 1 ? "none." : "none listed.");
+
+	/* the three sigmas and their agreement */
+	double smin = INFINITY, smax = -INFINITY;
+	int nsig = 0;
+	for (int b = 0; b < 3; b++) {
+		struct json_object *o = bench(c, b);
+		c->sigma[b] = jnum(jkey(o, "sigma"));
+		c->sigma_err[b] = jnum(jkey(o, "sigma_err"));
+		c->sigma_spread[b] = jnum(jkey(o, "sigma_spread"));
+		double pp = jnum_any(o, (const char *const[]){"paper_sigma", "sigma_paper", "paper", "reference", NULL});
+		c->paper[b] = isfinite(pp) ? pp : SIGMA_PAPER[b];
+		if (isfinite(c->sigma[b])) {
+			smin = fmin(smin, c->sigma[b]);
+			smax = fmax(smax, c->sigma[b]);
+			nsig++;
+		}
+	}
+	macro_begin(f, "SigmaRows");
+	for (int b = 0; b < 3; b++)
+		sigma_row(f, c, b);
+	macro_end(f);
+	double ratio = nsig == 3 && smin > 0 ? smax / smin : NAN;
+	macro_num(f, "SigmaRatio", ratio, 3);
+	macro_text(f, "SigmaRatioState", state(isfinite(ratio) ? ratio <= RATIO_MAX : -1));
+	int inband = nsig == 3;
+	for (int b = 0; b < 3; b++)
+		inband &= isfinite(c->sigma[b]) && c->sigma[b] >= BAND_LO && c->sigma[b] <= BAND_HI;
+	macro_text(f, "BandState", state(nsig == 3 ? inband : -1));
+	double lo = NAN, hi = NAN;
+	double band[2];
+	if (jnums(jkey(rp, "band"), band, 2) == 2)
+		lo = band[0], hi = band[1];
+	macro_num(f, "BandLo", isfinite(lo) ? lo : BAND_LO, 3);
+	macro_num(f, "BandHi", isfinite(hi) ? hi : BAND_HI, 3);
+	double rm = jnum_any(rp, (const char *const[]){"max_over_min_limit", "max_ratio", "ratio_max", NULL});
+	macro_num(f, "RatioMax", isfinite(rm) ? rm : RATIO_MAX, 3);
+
+	write_table1(f, c);
+	write_checks(f, c);
+	write_runs(f, c);
+	write_variants(f, c);
+	write_bench_details(f, c);
+	write_sentences(f, c);
+	fclose(f);
+}

@@ -1,0 +1,86 @@
+/* report-values (the files of report/): the numbers of the report and the data of its figures.
+   values.c is the command; the work is split by what it does: selecting runs and data
+   (select.c), writing figure data (figdata.c), writing LaTeX values and tables (tex.c,
+   tables.c), composing sentences (sentences.c), on common pieces (common.c). The files
+   are read through libdata (data/data.h). */
+#ifndef REPORT_VALUES_H
+#define REPORT_VALUES_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "data.h"
+
+#define PI 3.14159265358979323846
+#define PATHLEN 1024
+
+/* The paper's values (seed section 3) and the reproduction band of the brief. */
+extern const char *const BENCH[3];
+extern const char *const BENCH_TITLE[3];
+extern const double SIGMA_PAPER[3];
+extern const double BAND_LO, BAND_HI, RATIO_MAX;
+
+/* What the tool reads and what it found. */
+struct ctx {
+	char out[PATHLEN], table[PATHLEN], data[PATHLEN], rep[PATHLEN];
+	struct json_object *res;   /* NULL when results.json is missing or unreadable */
+	char res_status[512];
+	char dir_drop[PATHLEN], dir_press[PATHLEN], dir_rise[PATHLEN];
+	struct data_case table1, casekv;
+	int have_table1, have_case;
+	double sigma[3], sigma_err[3], sigma_spread[3], paper[3];
+	char fit_source[128], circle_source[128];  /* where the fitted curves came from */
+};
+
+/* --- paths, JSON access, data files (common.c) --- */
+int sfmt(char *dst, size_t cap, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+int exists(const char *path);
+FILE *open_out(const char *dir, const char *name);
+char **list_dir(const char *dir, int *n);
+void free_list(char **v, int n);
+struct json_object *jkey(struct json_object *o, const char *key);
+struct json_object *jpath(struct json_object *o, const char *path);
+double jnum(struct json_object *o);
+double jnum_any(struct json_object *o, const char *const *keys);
+int jbool(struct json_object *o);
+const char *jstr(struct json_object *o);
+int jnums(struct json_object *o, double *v, int cap);
+int said(int st, const struct mpf_error *err);
+int series_read(const char *path, struct data_series *s);
+int table_read(const char *path, struct data_series *s);
+int snap_read(const char *path, struct data_snap *s);
+int case_read(const char *path, struct data_case *dc);
+void sh_quote(FILE *f, const char *s);
+void gp_num(FILE *f, const char *name, double v);
+struct json_object *bench(const struct ctx *c, int b);
+
+/* --- LaTeX text, numbers, macros and values.tex (tex.c) --- */
+void tex_text(FILE *f, const char *s);
+void tex_num(FILE *f, double v, int digits);
+void tex_value(FILE *f, const char *s);
+void tex_json(FILE *f, struct json_object *o);
+void macro_begin(FILE *f, const char *name);
+void macro_end(FILE *f);
+void macro_text(FILE *f, const char *name, const char *s);
+void macro_num(FILE *f, const char *name, double v, int digits);
+void write_values(struct ctx *c);
+
+/* --- selecting runs and data (select.c) --- */
+void pick_run(const char *out, const char *cas, int want_largest, char *dir, size_t cap);
+void write_select(struct ctx *c);
+
+/* --- figure data (figdata.c) --- */
+void write_plot_data(struct ctx *c);
+
+/* --- LaTeX tables (tables.c) --- */
+void sigma_row(FILE *f, const struct ctx *c, int b);
+void write_checks(FILE *f, const struct ctx *c);
+void write_runs(FILE *f, const struct ctx *c);
+void write_variants(FILE *f, const struct ctx *c);
+void write_bench_details(FILE *f, const struct ctx *c);
+void write_table1(FILE *f, const struct ctx *c);
+
+/* --- sentences (sentences.c) --- */
+void write_sentences(FILE *f, struct ctx *c);
+
+#endif
