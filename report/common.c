@@ -173,7 +173,7 @@ int said(int st, const struct mpf_error *err)
 }
 
 /* series.csv (strict), the judge's tables (comments, text as NaN): 0 if it has rows */
-int series_read(const char *path, struct data_series *s)
+int load_series(const char *path, struct data_series *s)
 {
 	struct mpf_error err = {0};
 	if (said(data_series_read(path, s, &err), &err))
@@ -181,7 +181,7 @@ int series_read(const char *path, struct data_series *s)
 	return s->n > 0 ? 0 : (data_series_free(s), -1);
 }
 
-int table_read(const char *path, struct data_series *s)
+int load_table(const char *path, struct data_series *s)
 {
 	struct mpf_error err = {0};
 	if (said(data_table_read(path, s, &err), &err))
@@ -189,14 +189,14 @@ int table_read(const char *path, struct data_series *s)
 	return s->n > 0 ? 0 : (data_series_free(s), -1);
 }
 
-int snap_read(const char *path, struct data_snap *s)
+int load_snap(const char *path, struct data_snap *s)
 {
 	struct mpf_error err = {0};
 	return said(data_snap_read(path, s, &err), &err);
 }
 
 /* table1.ini and case.txt through the solver's case parser */
-int case_read(const char *path, struct data_case *dc)
+int load_case(const char *path, struct data_case *dc)
 {
 	struct mpf_error err = {0};
 	return said(data_case_read(path, dc, &err), &err);

@@ -69,7 +69,7 @@ void write_plot_data(struct ctx *c)
 			have_fit = 1;
 			crest = first_crest(tt, yy, 401);
 			sfmt(c->fit_source, sizeof c->fit_source, "the fit parameters of results.json");
-		} else if (table_read(csv, &s) == 0) {
+		} else if (load_table(csv, &s) == 0) {
 			const double *t = data_series_col(&s, "t"), *y = data_series_col(&s, "fit_rx");
 			for (size_t i = 0; t && y && i < s.n; i++)
 				if (isfinite(t[i]) && isfinite(y[i])) {
@@ -156,7 +156,7 @@ void write_plot_data(struct ctx *c)
 	}
 	judge_data(c->out, BENCH[2], "_menisci.csv", csv, sizeof csv);
 	struct data_series m;
-	if ((!isfinite(cx[1]) || !isfinite(cy[1]) || !isfinite(cx[2]) || !isfinite(cy[2])) && table_read(csv, &m) == 0) {
+	if ((!isfinite(cx[1]) || !isfinite(cy[1]) || !isfinite(cx[2]) || !isfinite(cy[2])) && load_table(csv, &m) == 0) {
 		/* the rows of the first run come first; the run column is text (NaN here), so
 		   take the last row before the time goes back */
 		const double *t = data_series_col(&m, "t");

@@ -164,7 +164,7 @@ void write_select(struct ctx *c)
 	for (int k = 0; k < m; k++) {
 		fprintf(f, "%s%s", k ? " " : "", s.path[idx[k]]);
 		struct data_snap p;
-		if (snap_read(s.path[idx[k]], &p) == 0) {
+		if (load_snap(s.path[idx[k]], &p) == 0) {
 			double xc = 0, yc = 0;
 			for (size_t i = 0; i < p.n; i++) {
 				xc += p.x[i];
@@ -191,7 +191,7 @@ void write_select(struct ctx *c)
 	char p[PATHLEN];
 	sfmt(p, sizeof p, "%s/initial.vtk", c->dir_drop);
 	struct data_snap in;
-	if (c->dir_drop[0] && snap_read(p, &in) == 0 && data_snap_field(&in, "velocity", 3)) {
+	if (c->dir_drop[0] && load_snap(p, &in) == 0 && data_snap_field(&in, "velocity", 3)) {
 		const double *u = data_snap_field(&in, "velocity", 3), *ty = data_snap_field(&in, "type", 1);
 		double l0 = 0.01, xmin = in.x[0], ymin = in.y[0], umax = 0, ext1 = 0;
 		const char *l0s = c->have_case ? data_case_get(&c->casekv, "l0") : NULL;
@@ -260,7 +260,7 @@ void write_select(struct ctx *c)
 
 	/* Fig. 8 data: surface particles and walls of the last snapshot. */
 	struct data_snap last;
-	if (s.n && snap_read(s.path[s.n - 1], &last) == 0) {
+	if (s.n && load_snap(s.path[s.n - 1], &last) == 0) {
 		const double *ty = data_snap_field(&last, "type", 1), *sf = data_snap_field(&last, "surface", 1);
 		FILE *a = open_out(c->data, "menisci_surface.dat"), *w = open_out(c->data, "menisci_walls.dat");
 		if (a && w) {

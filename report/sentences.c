@@ -65,7 +65,7 @@ void write_sentences(FILE *f, struct ctx *c)
 	sfmt(path, sizeof path, "%s/series.csv", c->dir_drop);
 	struct data_series s;
 	macro_begin(f, "EnergySentence");
-	if (c->dir_drop[0] && series_read(path, &s) == 0) {
+	if (c->dir_drop[0] && load_series(path, &s) == 0) {
 		const double *t = data_series_col(&s, "t"), *et = data_series_col(&s, "etotal"), *em = data_series_col(&s, "emech");
 		const double *px = data_series_col(&s, "px"), *py = data_series_col(&s, "py"), *lz = data_series_col(&s, "lz");
 		int n = s.n;

@@ -66,7 +66,7 @@ int main(int argc, char **argv)
 	if (!c.res)
 		fprintf(stderr, "report-values: %s: the report shows n/a\n", c.res_status);
 
-	c.have_table1 = case_read(c.table, &c.table1) == 0;
+	c.have_table1 = load_case(c.table, &c.table1) == 0;
 	pick_run(c.out, BENCH[0], 0, c.dir_drop, sizeof c.dir_drop);
 	pick_run(c.out, BENCH[1], 1, c.dir_press, sizeof c.dir_press);
 	pick_run(c.out, BENCH[2], 0, c.dir_rise, sizeof c.dir_rise);
@@ -75,7 +75,7 @@ int main(int argc, char **argv)
 	for (int i = 0; i < 3 && !c.have_case; i++)
 		if (dirs[i][0]) {
 			sfmt(p, sizeof p, "%s/case.txt", dirs[i]);
-			c.have_case = case_read(p, &c.casekv) == 0;
+			c.have_case = load_case(p, &c.casekv) == 0;
 		}
 
 	write_select(&c);
