@@ -94,7 +94,4 @@ int data_json_write(const char *path, struct json_object *o, struct mpf_error *e
 /* Read a JSON object; *o is NULL on error. */
 int data_json_read(const char *path, struct json_object **o, struct mpf_error *err);
 
-/* mkdir -p: MPF_OK or MPF_EIO naming the folder */
-int data_mkdirs(const char *path, struct mpf_error *err);
-
 #endif
