@@ -9,11 +9,25 @@ CC      ?= gcc
 B       := build
 O       := out
 PKGS    := gsl inih
+# The user's CFLAGS, CPPFLAGS and LDFLAGS (command line or environment) add to the
+# flags the build needs (BUILD_*), they do not replace them; CFLAGS comes last, so
+# that its -O wins.
 CFLAGS  ?= -O2
-CFLAGS  += -std=c11 -Wall -Wextra -fopenmp -D_POSIX_C_SOURCE=200809L -MMD -MP
-CFLAGS  += $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -I/usr/include/suitesparse
-LDLIBS  := $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lcholmod -lm
-CMOCKA  := $(shell pkg-config --libs cmocka 2>/dev/null)
+BUILD_CFLAGS = -std=c11 -Wall -Wextra -fopenmp -D_POSIX_C_SOURCE=200809L -MMD -MP \
+               $(PKG_CFLAGS) -I/usr/include/suitesparse $(CPPFLAGS) $(CFLAGS)
+BUILD_LDFLAGS = $(BUILD_CFLAGS) $(LDFLAGS)
+# The packages' flags are read when a recipe first needs them, never when make parses
+# this file: on a fresh machine the packages arrive with the $(B)/.deps stamp, which
+# every object depends on (issue 11; tests/deps_check.sh). Each is read once and kept.
+lazy    = $(eval $(1) := $$(shell $(2)))$($(1))
+PKG_CFLAGS   = $(call lazy,PKG_CFLAGS,pkg-config --cflags $(PKGS))
+PKG_LIBS     = $(call lazy,PKG_LIBS,pkg-config --libs $(PKGS))
+BUILD_LIBS   = $(PKG_LIBS) -lcholmod -lm $(LDLIBS)
+CMOCKA       = $(call lazy,CMOCKA,pkg-config --libs cmocka)
+RENDER_CFLAGS = $(call lazy,RENDER_CFLAGS,pkg-config --cflags osmesa libpng)
+RENDER_LIBS  = $(call lazy,RENDER_LIBS,pkg-config --libs osmesa libpng)
+# the command that installs the missing packages (tests/deps_check.sh replaces it)
+DEPS    := sh .ci/deps
 
 .PHONY: all deps test verify bench study study-settling report clean
 .SECONDARY:
@@ -22,10 +36,10 @@ all: $(B)/mpf $(B)/render $(B)/vv
 # --- packages --------------------------------------------------------------
 # A stamp so that the check runs once per build tree; `make deps` forces it.
 deps:
-	@sh .ci/deps
+	@$(DEPS)
 $(B)/.deps: .ci/deps
 	@mkdir -p $(B)
-	@sh .ci/deps
+	@$(DEPS)
 	@touch $@
 
 # --- the solver library and its command --------------------------------------
@@ -34,7 +48,7 @@ SOLVER_OBJ := $(SOLVER_SRC:%.c=$(B)/%.o)
 $(B)/libsolver.a: $(SOLVER_OBJ)
 	$(AR) rcs $@ $^
 $(B)/mpf: $(B)/solver/mpf.o $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS)
 
 # --- the V&V harness ----------------------------------------------------------
 VERIFY_SRC := $(filter-out verify/vv.c,$(wildcard verify/*.c))
@@ -42,25 +56,25 @@ VERIFY_OBJ := $(VERIFY_SRC:%.c=$(B)/%.o)
 $(B)/libverify.a: $(VERIFY_OBJ)
 	$(AR) rcs $@ $^
 $(B)/vv: $(B)/verify/vv.o $(B)/libverify.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS)
 
 # --- the off-screen renderer ---------------------------------------------------
-$(B)/figures/%.o: CFLAGS += $(shell pkg-config --cflags osmesa libpng 2>/dev/null)
+$(B)/figures/%.o: EXTRA_CFLAGS = $(RENDER_CFLAGS)
 $(B)/render: $(B)/figures/render.o
-	$(CC) $(CFLAGS) -o $@ $^ $(shell pkg-config --libs osmesa libpng 2>/dev/null) -lm
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(RENDER_LIBS) -lm
 
 $(B)/%.o: %.c $(B)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Isolver -Iverify -DSRCDIR=\"$(CURDIR)\" -c -o $@ $<
+	$(CC) $(BUILD_CFLAGS) $(EXTRA_CFLAGS) -Isolver -Iverify -DSRCDIR=\"$(CURDIR)\" -c -o $@ $<
 
 # --- unit tests ----------------------------------------------------------------
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 $(B)/tests/%: $(B)/tests/%.o $(B)/libverify.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(CMOCKA)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(CMOCKA)
 
 test: $(TEST_BIN) $(B)/mpf $(B)/render
-	@sh tests/run.sh $(TEST_BIN)
+	@sh tests/run.sh $(B) $(TEST_BIN)
 
 # --- report ---
 # `make figures`: out/figures/*.png and *.pdf (gnuplot scripts figures/*.gp, particle
@@ -69,7 +83,7 @@ test: $(TEST_BIN) $(B)/mpf $(B)/render
 # state of out/ (missing or failed results show as n/a or in red), so both always run.
 # O=DIR points them at another output folder.
 $(B)/report-values: $(B)/report/values.o
-	$(CC) $(CFLAGS) -o $@ $^ -ljson-c -lm
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ -ljson-c -lm
 .PHONY: figures
 figures: $(B)/report-values $(B)/render
 	@sh figures/figures.sh $(B) $(O)
