@@ -2,12 +2,15 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <ini.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 enum ktype { K_DOUBLE, K_INT, K_LONG, K_ENUM, K_VEC, K_SHAPE, K_STRING };
 
@@ -181,7 +184,7 @@ static int handler_error(struct parse_ctx *x, const char *name, const char *fmt,
 	return 0;
 }
 
-static int parse_file(struct parse_ctx *x, const char *path);
+static int parse_text(struct parse_ctx *x, const char *name, const char *text);
 
 static int set_key(struct parse_ctx *x, const char *name, const char *value)
 {
@@ -282,11 +285,16 @@ static int handler(void *user, const char *section, const char *name, const char
 			snprintf(path, sizeof path, "%.*s/%s", (int)(slash - x->file), x->file, value);
 		else
 			snprintf(path, sizeof path, "%s", value);
+		char why[300];
+		char *text = case_read_file(path, why, sizeof why);
+		if (!text)
+			return handler_error(x, name, "%s", why);
 		struct parse_ctx in = *x;
-		in.file = path;
 		in.depth = x->depth + 1;
 		in.have_msg = 0;
-		if (parse_file(&in, path) != MPF_OK) {
+		int st = parse_text(&in, path, text);
+		free(text);
+		if (st != MPF_OK) {
 			x->nested = 1;
 			x->have_msg = 1;
 			return 0;
@@ -300,8 +308,6 @@ static int report(struct parse_ctx *x, const char *file, int rc)
 {
 	if (rc == 0)
 		return MPF_OK;
-	if (rc == -1)
-		return mpf_fail(x->err, MPF_EINPUT, "%s: cannot open case file", file);
 	if (rc == -2)
 		return mpf_fail(x->err, MPF_ENOMEM, "%s: out of memory while parsing", file);
 	if (x->nested) {
@@ -317,16 +323,103 @@ static int report(struct parse_ctx *x, const char *file, int rc)
 			file, rc);
 }
 
-static int parse_file(struct parse_ctx *x, const char *path)
+char *case_read_file(const char *path, char *why, size_t whylen)
 {
-	x->file = path;
-	return report(x, path, ini_parse(path, handler, x));
+	/* O_NONBLOCK: opening a FIFO must not wait for a writer; fstat on the open file
+	   (not stat on the name) so that what is checked is what is read */
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	if (fd < 0) {
+		snprintf(why, whylen, "cannot open case file '%s': %s", path, strerror(errno));
+		return NULL;
+	}
+	struct stat sb;
+	char *text = NULL;
+	if (fstat(fd, &sb) != 0) {
+		snprintf(why, whylen, "cannot open case file '%s': %s", path, strerror(errno));
+	} else if (!S_ISREG(sb.st_mode)) {
+		snprintf(why, whylen, "'%s' is not a regular file (%s)", path,
+			 S_ISDIR(sb.st_mode) ? "a directory" : S_ISFIFO(sb.st_mode) ? "a FIFO" :
+			 S_ISCHR(sb.st_mode) ? "a character device" : S_ISBLK(sb.st_mode) ? "a block device" :
+			 S_ISSOCK(sb.st_mode) ? "a socket" : "a special file");
+	} else if (sb.st_size > CASE_MAX_BYTES) {
+		snprintf(why, whylen, "'%s' is larger than %d bytes: not a case file", path, CASE_MAX_BYTES);
+	} else if (!(text = malloc(CASE_MAX_BYTES + 2))) {
+		snprintf(why, whylen, "'%s': out of memory", path);
+	} else {
+		/* read at most one byte past the bound: a file that grows is refused too */
+		size_t n = 0;
+		for (;;) {
+			ssize_t got = read(fd, text + n, CASE_MAX_BYTES + 1 - n);
+			if (got < 0 && errno == EINTR)
+				continue;
+			if (got <= 0) {
+				if (got < 0) {
+					snprintf(why, whylen, "cannot read case file '%s': %s", path, strerror(errno));
+					free(text);
+					text = NULL;
+				}
+				break;
+			}
+			n += (size_t)got;
+			if (n > CASE_MAX_BYTES) {
+				snprintf(why, whylen, "'%s' is larger than %d bytes: not a case file", path, CASE_MAX_BYTES);
+				free(text);
+				text = NULL;
+				break;
+			}
+		}
+		if (text) {
+			text[n] = '\0';
+			if (memchr(text, '\0', n)) {
+				snprintf(why, whylen, "'%s' holds a NUL byte: not a text file", path);
+				free(text);
+				text = NULL;
+			}
+		}
+	}
+	close(fd);
+	return text;
+}
+
+/* libinih reads a line in pieces of CASE_MAX_LINE characters and takes the rest of a
+   longer line for further lines; refuse such a line instead, naming its key. */
+static int check_lines(struct parse_ctx *x, const char *name, const char *text)
+{
+	int line = 1;
+	for (const char *p = text; *p; line++) {
+		const char *e = strchr(p, '\n');
+		size_t len = e ? (size_t)(e - p) : strlen(p);
+		if (len > CASE_MAX_LINE) {
+			const char *eq = memchr(p, '=', len);
+			const char *k0 = p, *k1 = eq ? eq : p;
+			while (k0 < k1 && isspace((unsigned char)*k0))
+				k0++;
+			while (k1 > k0 && isspace((unsigned char)k1[-1]))
+				k1--;
+			if (k1 > k0)
+				return mpf_fail(x->err, MPF_EINPUT, "%s:%d: key '%.*s': line longer than %d characters",
+						name, line, (int)(k1 - k0 > 60 ? 60 : k1 - k0), k0, CASE_MAX_LINE);
+			return mpf_fail(x->err, MPF_EINPUT, "%s:%d: line longer than %d characters", name, line,
+					CASE_MAX_LINE);
+		}
+		p += len + (e != NULL);
+	}
+	return MPF_OK;
+}
+
+static int parse_text(struct parse_ctx *x, const char *name, const char *text)
+{
+	int st = check_lines(x, name, text);
+	if (st)
+		return st;
+	x->file = name;
+	return report(x, name, ini_parse_string(text, handler, x));
 }
 
 int case_load_string(struct case_params *c, const char *text, const char *name, struct mpf_error *err)
 {
 	struct parse_ctx x = { .c = c, .file = name, .err = err };
-	int st = report(&x, name, ini_parse_string(text, handler, &x));
+	int st = parse_text(&x, name, text);
 	return st ? st : case_finish(c, name, err);
 }
 
@@ -334,7 +427,12 @@ int case_load(struct case_params *c, const char *path, const char *const *overri
 	      int noverrides, struct mpf_error *err)
 {
 	struct parse_ctx x = { .c = c, .err = err };
-	int st = parse_file(&x, path);
+	char why[300];
+	char *text = case_read_file(path, why, sizeof why);
+	if (!text)
+		return mpf_fail(err, MPF_EINPUT, "%s", why);
+	int st = parse_text(&x, path, text);
+	free(text);
 	if (st)
 		return st;
 	x.override = 1;

@@ -10,6 +10,11 @@
 #include "status.h"
 
 #define CASE_MAX_SHAPES 16
+/* A case file is a regular file of at most CASE_MAX_BYTES (real ones are about 2 kB),
+   with lines of at most CASE_MAX_LINE characters (libinih's line buffer, 200, less the
+   newline and its terminator). */
+#define CASE_MAX_BYTES (1 << 20)
+#define CASE_MAX_LINE 198
 
 enum case_reading { READING_N = 0, READING_S = 1 };
 enum case_integrator { INTEG_SYMPLECTIC = 0, INTEG_IMPLICIT_STRAIN = 1, INTEG_FULL_IMPLICIT = 2 };
@@ -67,6 +72,11 @@ int case_load(struct case_params *c, const char *path, const char *const *overri
 /* Parse a string as case text (for tests); name is used in messages. */
 int case_load_string(struct case_params *c, const char *text, const char *name,
 		     struct mpf_error *err);
+
+/* The text of a case file, NUL-terminated, to be freed; or NULL with the reason in
+   why: not a regular file (a FIFO, a device, a directory), larger than
+   CASE_MAX_BYTES, holding a NUL byte, or unreadable. Never blocks on a FIFO. */
+char *case_read_file(const char *path, char *why, size_t whylen);
 
 /* Check required keys and cross-key constraints, resolve kappa/lambda from the reading. */
 int case_finish(struct case_params *c, const char *name, struct mpf_error *err);

@@ -2,6 +2,7 @@
    non-zero status, never a crash; includes and overrides work; reference/table1.ini
    is Table 1 of the seed. */
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "testutil.h"
@@ -33,7 +34,7 @@ static void test_bad_files(void **state)
 	expect_error("[solver]\ndt = 1\n", (const char *[]){ "bad.ini:2:", "section", NULL });
 	expect_error(TABLE1 "t_end = 1\n", (const char *[]){ "no fluid", NULL });
 	expect_error("dt = 0.001\n", (const char *[]){ "missing required key", NULL });
-	expect_error("include = nowhere.ini\n", (const char *[]){ "nowhere.ini", "cannot open", "included from", NULL });
+	expect_error("include = nowhere.ini\n", (const char *[]){ "bad.ini:1:", "'include'", "nowhere.ini", "cannot open", NULL });
 	struct case_params c;
 	struct mpf_error err = { 0 };
 	case_defaults(&c);
@@ -91,12 +92,84 @@ static void test_table1_file(void **state)
 	assert_close(c.table1_lambda, 10000, 0);
 }
 
+/* Includes of special files are refused at once, naming file, line and key (issue 11).
+   alarm: if a regression blocks again, the suite dies instead of hanging. */
+static void test_include_fifo(void **state)
+{
+	(void)state;
+	char fifo[300];
+	snprintf(fifo, sizeof fifo, "%s/pipe.ini", tmp_dir());
+	assert_int_equal(mkfifo(fifo, 0600), 0);
+	alarm(10);
+	expect_error("dt = 0.001\ninclude = pipe.ini\n",
+		     (const char *[]){ "bad.ini:2:", "key 'include'", "pipe.ini", "not a regular file", "FIFO", NULL });
+	/* the same file named on the command line */
+	struct case_params c;
+	struct mpf_error err = { 0 };
+	case_defaults(&c);
+	assert_int_not_equal(case_load(&c, fifo, NULL, 0, &err), 0);
+	assert_non_null(strstr(err.msg, "not a regular file"));
+	alarm(0);
+}
+
+static void test_include_dev_zero(void **state)
+{
+	(void)state;
+	alarm(10);
+	expect_error(TABLE1 "include = /dev/zero\n",
+		     (const char *[]){ "bad.ini:10:", "key 'include'", "/dev/zero", "not a regular file", NULL });
+	alarm(0);
+}
+
+/* a file larger than any case file is refused before it is parsed */
+static void test_include_too_large(void **state)
+{
+	(void)state;
+	char path[300];
+	snprintf(path, sizeof path, "%s/huge.ini", tmp_dir());
+	FILE *f = fopen(path, "w");
+	assert_non_null(f);
+	for (long n = 0; n <= CASE_MAX_BYTES; n += 20)
+		fputs("# a comment line...\n", f);
+	fclose(f);
+	expect_error("include = huge.ini\n", (const char *[]){ "bad.ini:1:", "key 'include'", "larger than", NULL });
+}
+
+static void test_include_cycle(void **state)
+{
+	(void)state;
+	tmp_write("loop_a.ini", "include = loop_b.ini\n");
+	tmp_write("loop_b.ini", "dt = 0.001\ninclude = loop_a.ini\n");
+	expect_error("include = loop_a.ini\n",
+		     (const char *[]){ "key 'include'", "nested too deeply", "included from", "bad.ini:1)", NULL });
+}
+
+/* libinih would split a long line and read the rest as further lines: refused */
+static void test_long_line(void **state)
+{
+	(void)state;
+	size_t n = 100000;
+	char *text = malloc(n + 16);
+	assert_non_null(text);
+	strcpy(text, "dt = 0.001\nname = ");
+	size_t k = strlen(text);
+	memset(text + k, 'x', n - k);
+	strcpy(text + n, "\n");
+	expect_error(text, (const char *[]){ "bad.ini:2:", "key 'name'", "longer than", NULL });
+	free(text);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_bad_files),
 		cmocka_unit_test(test_include_and_override),
 		cmocka_unit_test(test_table1_file),
+		cmocka_unit_test(test_include_fifo),
+		cmocka_unit_test(test_include_dev_zero),
+		cmocka_unit_test(test_include_too_large),
+		cmocka_unit_test(test_include_cycle),
+		cmocka_unit_test(test_long_line),
 	};
 	return cmocka_run_group_tests(tests, tmp_setup, tmp_teardown);
 }
