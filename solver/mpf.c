@@ -39,6 +39,8 @@ static void usage(FILE *f)
 		"  run.json     status, message, wall time, particles, steps, lattice constants,\n"
 		"               share of time in neighbour search, forces and the implicit solve\n"
 		"  case.txt     every case key as resolved\n"
+		"Each file is written as NAME.tmpPID and renamed when complete; series.csv,\n"
+		"final.vtk and run.json (written last) appear only when the run ends.\n"
 		"\n"
 		"Options:\n"
 		"  --out DIR         output folder (created)\n"
@@ -76,9 +78,10 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 {
 	char path[4096];
 	snprintf(path, sizeof path, "%s/run.json", dir);
-	FILE *f = fopen(path, "w");
-	if (!f)
+	struct output_file o;
+	if (output_open(&o, path, NULL))
 		return;
+	FILE *f = o.f;
 	double tot = s->tm.neighbour + s->tm.forces + s->tm.solve;
 	fprintf(f, "{\n  \"case\": ");
 	json_string(f, casefile);
@@ -101,7 +104,7 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 		s->k.N0, s->k.M0, s->k.Ns0, s->k.Cn, s->c.kappa, s->c.lambda, s->k.rho0, dt_limit);
 	fprintf(f, "  \"integrator\": \"%s\",\n  \"surface_model\": \"%s\",\n  \"linear_solver\": \"%s\"\n}\n",
 		s->integ ? s->integ->name : "?", s->st ? s->st->name : "?", s->ls ? s->ls->name : "?");
-	fclose(f);
+	output_commit(&o, NULL);
 }
 
 int main(int argc, char **argv)
@@ -167,21 +170,24 @@ int main(int argc, char **argv)
 	}
 	char path[4096];
 	snprintf(path, sizeof path, "%s/case.txt", out);
-	FILE *cf = fopen(path, "w");
-	if (cf) {
-		case_write(&s.c, cf);
-		fclose(cf);
+	struct output_file cf;
+	if (output_open(&cf, path, NULL) == MPF_OK) {
+		case_write(&s.c, cf.f);
+		output_commit(&cf, NULL);
 	}
 	double dtl = s.st->dt_limit(&s);
 	if (c.dt > dtl)
 		fprintf(stderr, "mpf: warning: dt = %g exceeds the surface model's explicit limit %.3g\n", c.dt, dtl);
+	/* series.csv.tmpPID while the run goes on; series.csv, final.vtk and last run.json
+	   (the make target) appear only at its end, so a killed run is redone by make */
 	snprintf(path, sizeof path, "%s/series.csv", out);
-	FILE *series = fopen(path, "w");
-	if (!series) {
-		fprintf(stderr, "mpf: cannot write '%s': %s\n", path, strerror(errno));
+	struct output_file so;
+	if (output_open(&so, path, &err)) {
+		fprintf(stderr, "mpf: %s\n", err.msg);
 		sim_free(&s);
 		return 2;
 	}
+	FILE *series = so.f;
 	output_series_header(series);
 	struct diag d;
 	sim_diagnose(&s, &d);
@@ -224,7 +230,9 @@ int main(int argc, char **argv)
 	}
 	if (progress)
 		fprintf(stderr, "\n");
-	fclose(series);
+	struct mpf_error e1 = { 0 };
+	if (output_commit(&so, &e1))
+		fprintf(stderr, "mpf: %s\n", e1.msg);
 	/* the final state, after a failure too: it shows where the run broke */
 	double vir[3];
 	sim_fields(&s, vir);

@@ -1,8 +1,50 @@
 #include "output.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+int output_open(struct output_file *o, const char *path, struct mpf_error *err)
+{
+	o->f = NULL;
+	if ((size_t)snprintf(o->path, sizeof o->path, "%s", path) >= sizeof o->path)
+		return mpf_fail(err, MPF_EIO, "%.200s...: path too long", path);
+	snprintf(o->tmp, sizeof o->tmp, "%s.tmp%ld", path, (long)getpid());
+	o->f = fopen(o->tmp, "w");
+	if (!o->f)
+		return mpf_fail(err, MPF_EIO, "%s: cannot write: %s", o->tmp, strerror(errno));
+	return MPF_OK;
+}
+
+int output_commit(struct output_file *o, struct mpf_error *err)
+{
+	if (!o->f)
+		return mpf_fail(err, MPF_EIO, "%s: not open", o->path);
+	int bad = ferror(o->f);
+	bad |= fclose(o->f) != 0;
+	o->f = NULL;
+	if (bad) {
+		remove(o->tmp);
+		return mpf_fail(err, MPF_EIO, "%s: write failed", o->tmp);
+	}
+	if (rename(o->tmp, o->path) != 0) {
+		int e = errno;
+		remove(o->tmp);
+		return mpf_fail(err, MPF_EIO, "%s: cannot rename to %s: %s", o->tmp, o->path, strerror(e));
+	}
+	return MPF_OK;
+}
+
+void output_discard(struct output_file *o)
+{
+	if (o->f) {
+		fclose(o->f);
+		o->f = NULL;
+		remove(o->tmp);
+	}
+}
 
 #define SERIES_COLUMNS(X) \
 	X(t) X(ekin) X(ep) X(es) X(eg) X(dissipated) X(px) X(py) X(lz) X(rx) X(iters) \
@@ -46,9 +88,10 @@ static void vtk_scalars_i(FILE *f, const char *name, const int *a, size_t n)
 int output_vtk(const struct sim *s, const char *path, struct mpf_error *err)
 {
 	const struct particles *P = &s->P;
-	FILE *f = fopen(path, "w");
-	if (!f)
-		return mpf_fail(err, MPF_EIO, "%s: cannot write snapshot", path);
+	struct output_file o;
+	if (output_open(&o, path, err))
+		return MPF_EIO;
+	FILE *f = o.f;
 	size_t n = P->n;
 	fprintf(f, "# vtk DataFile Version 3.0\nmpf snapshot t=%.6f step=%ld case=%s\nASCII\nDATASET POLYDATA\n",
 		s->t, s->step, s->c.name);
@@ -71,9 +114,7 @@ int output_vtk(const struct sim *s, const char *path, struct mpf_error *err)
 	fprintf(f, "VECTORS velocity double\n");
 	for (size_t i = 0; i < n; i++)
 		fprintf(f, "%.10g %.10g 0\n", P->u[i], P->v[i]);
-	if (fclose(f) != 0)
-		return mpf_fail(err, MPF_EIO, "%s: write failed", path);
-	return MPF_OK;
+	return output_commit(&o, err);
 }
 
 int output_mkdirs(const char *path)

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "output.h"
 #include "vv.h"
 
 #define MAX_CASES 16
@@ -88,9 +89,10 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 			 const int *nruns, const struct vv_bench *b, const struct vv_checks *ck,
 			 const struct vv_gate *g, const struct vv_table *paper, const struct vv_table *gate)
 {
-	FILE *f = fopen(path, "w");
-	if (!f)
+	struct output_file o;   /* atomic: a later reader never sees half a results.json */
+	if (output_open(&o, path, NULL))
 		return -1;
+	FILE *f = o.f;
 	struct vv_json j = { .f = f };
 	vv_json_begin(&j, NULL, '{');
 	vv_json_str(&j, "subset", vc[0].subset);
@@ -169,7 +171,7 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 	vv_json_end(&j, '}');
 	provenance(&j);
 	vv_json_end(&j, '}');
-	return fclose(f) ? -1 : 0;
+	return output_commit(&o, NULL) ? -1 : 0;
 }
 
 static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
