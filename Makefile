@@ -26,6 +26,9 @@ BUILD_LIBS   = $(PKG_LIBS) -lcholmod -lm $(LDLIBS)
 CMOCKA       = $(call lazy,CMOCKA,pkg-config --libs cmocka)
 RENDER_CFLAGS = $(call lazy,RENDER_CFLAGS,pkg-config --cflags osmesa libpng)
 RENDER_LIBS  = $(call lazy,RENDER_LIBS,pkg-config --libs osmesa libpng)
+# RUN: a launcher put before every solver run of verify and study, e.g.
+# make -j64 verify RUN='srun -n1' (Slurm); empty: runs here (tests/runs_check.sh)
+RUN     :=
 # the command that installs the missing packages (tests/deps_check.sh replaces it)
 DEPS    := sh .ci/deps
 
@@ -120,10 +123,10 @@ STUDY_res_wide         := res=0.045
 STUDY_ROWS := $(STUDY_VARIANTS:%=$(O)/study/%/row.csv)
 $(O)/study/%/row.csv: verify/study/study.sh verify/study/film.ini verify/study/drop.ini reference/table1.ini $(B)/mpf
 	@echo "study: $* ($(STUDY_$*))"
-	@sh verify/study/study.sh variant $* "$(STUDY_$*)" $(B) $(O)/study
+	@RUN="$(RUN)" sh verify/study/study.sh variant $* "$(STUDY_$*)" $(B) $(O)/study
 # hypothesis 6: period against amplitude (uses the harness's oscillation fit)
 $(O)/study/amplitude/amplitude.csv: verify/study/amplitude.sh verify/droplet_oscillation.ini $(B)/mpf $(B)/vv
-	@sh verify/study/amplitude.sh $(B) $(O)/study/amplitude
+	@RUN="$(RUN)" sh verify/study/amplitude.sh $(B) $(O)/study/amplitude
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
 study-settling: $(B)/mpf
 	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling

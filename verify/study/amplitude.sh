@@ -2,7 +2,9 @@
 # Hypothesis 6 (amplitude): the oscillation period against the initial strain rate
 # (0.25, 0.5, 1.0), one realisation each, t = 0 to 6, fitted by the harness over [3, 6]
 # as in the CI subset of droplet_oscillation.ini; sigma from Eq. (12).
-# Usage: amplitude.sh BUILD OUT   (writes OUT/amplitude.csv)
+# Usage: amplitude.sh BUILD OUT   (writes OUT/amplitude.csv); RUN (environment): a
+# launcher put before each solver run. A run counts as done when its run.json exists
+# (mpf writes it last, atomically).
 B=$1; out=$2
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$out/runs"
@@ -27,7 +29,7 @@ ci_fit_t0 = 3
 ci_fit_t1 = 6
 INI
   d=$out/runs/$name/s1_t6
-  [ -f "$d/run.json" ] || OMP_NUM_THREADS=1 "$B/mpf" "$out/$name.ini" --out "$d" --quiet \
+  [ -f "$d/run.json" ] || OMP_NUM_THREADS=1 $RUN "$B/mpf" "$out/$name.ini" --out "$d" --quiet \
       --set t_end=6 --set snapshot_every=0 --set perturb=1e-9 --set seed=1 || true
   "$B/vv" judge "$out/$name.ini" --subset ci --runs "$out/runs" --out "$out/$name.json" > "$out/$name.log" 2>&1 || true
   get() { sed -n "/\"$name\"/,/}/s/.*\"$1\": \([-0-9.e+naN]*\).*/\1/p" "$out/$name.json" | head -1; }

@@ -14,6 +14,7 @@
 # Usage:
 #   study.sh variant NAME "key=value ..." BUILD OUT    one variant, into OUT/NAME/row.csv
 #   study.sh table OUT                                 OUT/study.csv and OUT/study.tex
+# RUN (environment, e.g. "srun -n1"): a launcher put before each solver run.
 set -e
 here=$(dirname "$0")
 HEADER="variant,settings,film_energy,film_stress,drop_p_int_R,drop_p_mech_R,drop_p_layer_R,film_energy_rise,drop_energy_rise,film_dmin,drop_dmin,wall_s"
@@ -47,8 +48,8 @@ variant)
   mkdir -p "$out"
   args=""
   for kv in $sets; do args="$args --set $kv"; done
-  OMP_NUM_THREADS=1 "$B/mpf" "$here/film.ini" --out "$out/film" --quiet --set t_end=5 $args || true
-  OMP_NUM_THREADS=1 "$B/mpf" "$here/drop.ini" --out "$out/drop" --quiet $args || true
+  OMP_NUM_THREADS=1 $RUN "$B/mpf" "$here/film.ini" --out "$out/film" --quiet --set t_end=5 $args || true
+  OMP_NUM_THREADS=1 $RUN "$B/mpf" "$here/drop.ini" --out "$out/drop" --quiet $args || true
   set -- $(window "$out/film/series.csv" 0.4 0)
   fe=$1 fs=$2 fr=$6 fd=$7
   set -- $(window "$out/drop/series.csv" 1 "$(req "$out/drop")")
@@ -56,7 +57,8 @@ variant)
   fail=""
   grep -q '"failed"' "$out/film/run.json" && fail="$fail film failed;"
   grep -q '"failed"' "$out/drop/run.json" && fail="$fail drop failed;"
-  echo "$name,\"$sets$fail\",$fe,$fs,$3,$4,$5,$fr,$6,$fd,$7,$w" > "$out/row.csv"
+  echo "$name,\"$sets$fail\",$fe,$fs,$3,$4,$5,$fr,$6,$fd,$7,$w" > "$out/row.csv.tmp"
+  mv "$out/row.csv.tmp" "$out/row.csv"   # the make target appears complete or not at all
   ;;
 table)
   out=$2
