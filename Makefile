@@ -76,8 +76,21 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 $(B)/tests/%: $(B)/tests/%.o $(B)/libverify.a $(B)/libsolver.a
 	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(CMOCKA)
 
-test: $(TEST_BIN) $(B)/mpf $(B)/render
+test: $(TEST_BIN) $(B)/mpf $(B)/render $(B)/vv
 	@sh tests/run.sh $(B) $(TEST_BIN)
+
+# --- sanitizers ---
+# `make test-sanitize`: make test again in $(B)/san (its own build folder), every
+# cmocka suite and every shell check built with AddressSanitizer and
+# UndefinedBehaviorSanitizer; any report fails the check it comes from. The leaks
+# inside OSMesa itself (about 480 bytes, render_check.sh) are suppressed by
+# tests/lsan.supp. In .ci/run.
+SAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+.PHONY: test-sanitize
+test-sanitize:
+	@ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(MAKE) --no-print-directory B=$(B)/san CFLAGS='$(SAN_FLAGS)' test
 
 # --- report ---
 # `make figures`: out/figures/*.png and *.pdf (gnuplot scripts figures/*.gp, particle
