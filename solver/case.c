@@ -343,13 +343,27 @@ char *case_read_file(const char *path, char *why, size_t whylen)
 			 S_ISSOCK(sb.st_mode) ? "a socket" : "a special file");
 	} else if (sb.st_size > CASE_MAX_BYTES) {
 		snprintf(why, whylen, "'%s' is larger than %d bytes: not a case file", path, CASE_MAX_BYTES);
-	} else if (!(text = malloc(CASE_MAX_BYTES + 2))) {
-		snprintf(why, whylen, "'%s': out of memory", path);
 	} else {
-		/* read at most one byte past the bound: a file that grows is refused too */
-		size_t n = 0;
+		/* read at most one byte past the bound: a file that grows is refused too;
+		   the buffer starts at the file's size (0 for /proc files) and doubles */
+		size_t cap = (size_t)sb.st_size + 1, n = 0;
+		text = malloc(cap + 1);
 		for (;;) {
-			ssize_t got = read(fd, text + n, CASE_MAX_BYTES + 1 - n);
+			if (!text) {
+				snprintf(why, whylen, "'%s': out of memory", path);
+				break;
+			}
+			if (n == cap) {
+				cap = cap * 2 > CASE_MAX_BYTES + 1 ? CASE_MAX_BYTES + 1 : cap * 2;
+				char *t = realloc(text, cap + 1);
+				if (!t) {
+					free(text);
+					text = NULL;
+					continue;
+				}
+				text = t;
+			}
+			ssize_t got = read(fd, text + n, cap - n);
 			if (got < 0 && errno == EINTR)
 				continue;
 			if (got <= 0) {
