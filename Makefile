@@ -1,9 +1,13 @@
 # Surface-tension V&V suite: one non-recursive Makefile.
 #   make          build build/libsolver.a, build/mpf and the tools
 #   make test     unit tests (cmocka) and fast checks
+#   make test-sanitize   the same, built with ASan and UBSan in build/san
+#   make fuzz     libFuzzer on the case parser for FUZZ_TIME (60) seconds
 #   make verify   the paper's benchmarks, the gate, out/results.json, out/report.pdf
 #   make bench    speed figures (medians of several runs)
 #   make deps     install missing Debian packages (called by the targets above)
+# CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS add to the build's flags; RUN='srun -n1' is put
+# before every solver run of verify and study.
 
 CC      ?= gcc
 B       := build
@@ -32,7 +36,7 @@ RUN     :=
 # the command that installs the missing packages (tests/deps_check.sh replaces it)
 DEPS    := sh .ci/deps
 
-.PHONY: all deps test verify bench study study-settling report clean
+.PHONY: all deps test test-sanitize fuzz verify bench study study-settling report clean
 .SECONDARY:
 all: $(B)/mpf $(B)/render $(B)/vv
 
@@ -91,6 +95,38 @@ test-sanitize:
 	@ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(MAKE) --no-print-directory B=$(B)/san CFLAGS='$(SAN_FLAGS)' test
+
+# --- fuzzing ---
+# `make fuzz`: libFuzzer (clang, with ASan and UBSan) on the case parser,
+# tests/fuzz_case.c, for FUZZ_TIME seconds (make fuzz FUZZ_TIME=600). The corpus,
+# $(B)/fuzz/corpus, grows from the seeds verify/*.ini, verify/study/*.ini and
+# reference/*.ini. The text is parsed from memory; relative includes resolve into
+# $(B)/fuzz/root (copies of reference/*.ini). A crash or a hang (over 10 s) stops it
+# with status 1 and the input in $(B)/fuzz/crash-* or timeout-*; re-run one with
+# $(B)/fuzz/fuzz_case FILE. Its packages (clang, libFuzzer) come with .ci/deps fuzz.
+FUZZ_TIME  := 60
+FUZZ_CC    := clang
+FUZZ_SEEDS := $(wildcard verify/*.ini verify/study/*.ini reference/*.ini)
+FUZZ_DIR    = $(abspath $(B))/fuzz
+$(B)/.deps-fuzz: .ci/deps
+	@mkdir -p $(B)
+	@$(DEPS) fuzz
+	@touch $@
+$(B)/fuzz/fuzz_case: tests/fuzz_case.c solver/case.c solver/status.c solver/case.h solver/status.h \
+                     $(B)/.deps $(B)/.deps-fuzz
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) -std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
+	  -fno-sanitize-recover=all $(PKG_CFLAGS) -Isolver -o $@ tests/fuzz_case.c solver/case.c \
+	  solver/status.c $(PKG_LIBS)
+.PHONY: fuzz
+fuzz: $(B)/fuzz/fuzz_case
+	@rm -rf $(FUZZ_DIR)/root $(FUZZ_DIR)/seeds
+	@mkdir -p $(FUZZ_DIR)/root/verify $(FUZZ_DIR)/root/reference $(FUZZ_DIR)/seeds $(FUZZ_DIR)/corpus
+	@cp reference/*.ini $(FUZZ_DIR)/root/reference/
+	@cp $(FUZZ_SEEDS) $(FUZZ_DIR)/seeds/
+	CASE_FUZZ_ROOT=$(FUZZ_DIR)/root $(B)/fuzz/fuzz_case -max_total_time=$(FUZZ_TIME) -timeout=10 \
+	  -max_len=8192 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=$(FUZZ_DIR)/ \
+	  $(FUZZ_DIR)/corpus $(FUZZ_DIR)/seeds
 
 # --- report ---
 # `make figures`: out/figures/*.png and *.pdf (gnuplot scripts figures/*.gp, particle
