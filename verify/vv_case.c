@@ -366,7 +366,7 @@ static int plan_one(const struct vv_case *vc, const struct vv_run *r, const char
 	}
 	p->cost = (double)s.P.nf * (double)lround(c.t_end / c.dt);
 	sim_free(&s);
-	int n = snprintf(p->cmd, sizeof p->cmd, "OMP_NUM_THREADS=1 $(RUN) $(B)/mpf %s --out %s --quiet", vc->path, r->dir);
+	int n = snprintf(p->cmd, sizeof p->cmd, "OMP_NUM_THREADS=1 $(B)/mpf %s --out %s --quiet", vc->path, r->dir);
 	for (int k = 0; k < r->nsets; k++)
 		n += snprintf(p->cmd + n, sizeof p->cmd - n, " --set '%s'", r->sets[k]);
 	snprintf(p->target, sizeof p->target, "%s/run.json", r->dir);
@@ -427,8 +427,11 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 	for (int i = 0; i < np; i++) {
 		char dir[700];
 		snprintf(dir, sizeof dir, "%.*s", (int)(strlen(p[i].target) - strlen("/run.json")), p[i].target);
-		fprintf(f, "\n# %.3g particle-steps\n%s: %s $(B)/mpf\n\t@rm -rf %s\n\t%s || [ $$? -eq 3 ]\n",
-			p[i].cost, p[i].target, p[i].stamp, dir, p[i].cmd);
+		/* $(RUN) goes into the recipe only, after the environment: the stamps stay
+		   as they were, so a launcher (or its introduction) re-runs nothing */
+		const char *mpf = strstr(p[i].cmd, "$(B)/mpf");
+		fprintf(f, "\n# %.3g particle-steps\n%s: %s $(B)/mpf\n\t@rm -rf %s\n\t%.*s$(RUN) %s || [ $$? -eq 3 ]\n",
+			p[i].cost, p[i].target, p[i].stamp, dir, (int)(mpf - p[i].cmd), p[i].cmd, mpf);
 	}
 done:
 	free(p);
