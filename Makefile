@@ -1,31 +1,52 @@
 # Surface-tension V&V suite: one non-recursive Makefile.
 #   make          build build/libsolver.a, build/mpf and the tools
 #   make test     unit tests (cmocka) and fast checks
+#   make test-sanitize   the same, built with ASan and UBSan in build/san
+#   make fuzz     libFuzzer on the case parser for FUZZ_TIME (60) seconds
 #   make verify   the paper's benchmarks, the gate, out/results.json, out/report.pdf
 #   make bench    speed figures (medians of several runs)
 #   make deps     install missing Debian packages (called by the targets above)
+# CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS add to the build's flags; RUN='srun -n1' is put
+# before every solver run of verify and study.
 
 CC      ?= gcc
 B       := build
 O       := out
 PKGS    := gsl inih
+# The user's CFLAGS, CPPFLAGS and LDFLAGS (command line or environment) add to the
+# flags the build needs (BUILD_*), they do not replace them; CFLAGS comes last, so
+# that its -O wins.
 CFLAGS  ?= -O2
-CFLAGS  += -std=c11 -Wall -Wextra -fopenmp -D_POSIX_C_SOURCE=200809L -MMD -MP
-CFLAGS  += $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -I/usr/include/suitesparse
-LDLIBS  := $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lcholmod -lm
-CMOCKA  := $(shell pkg-config --libs cmocka 2>/dev/null)
+BUILD_CFLAGS = -std=c11 -Wall -Wextra -fopenmp -D_POSIX_C_SOURCE=200809L -MMD -MP \
+               $(PKG_CFLAGS) -I/usr/include/suitesparse $(CPPFLAGS) $(CFLAGS)
+BUILD_LDFLAGS = $(BUILD_CFLAGS) $(LDFLAGS)
+# The packages' flags are read when a recipe first needs them, never when make parses
+# this file: on a fresh machine the packages arrive with the $(B)/.deps stamp, which
+# every object depends on (issue 11; tests/deps_check.sh). Each is read once and kept.
+lazy    = $(eval $(1) := $$(shell $(2)))$($(1))
+PKG_CFLAGS   = $(call lazy,PKG_CFLAGS,pkg-config --cflags $(PKGS))
+PKG_LIBS     = $(call lazy,PKG_LIBS,pkg-config --libs $(PKGS))
+BUILD_LIBS   = $(PKG_LIBS) -lcholmod -lm $(LDLIBS)
+CMOCKA       = $(call lazy,CMOCKA,pkg-config --libs cmocka)
+RENDER_CFLAGS = $(call lazy,RENDER_CFLAGS,pkg-config --cflags osmesa libpng)
+RENDER_LIBS  = $(call lazy,RENDER_LIBS,pkg-config --libs osmesa libpng)
+# RUN: a launcher put before every solver run of verify and study, e.g.
+# make -j64 verify RUN='srun -n1' (Slurm); empty: runs here (tests/runs_check.sh)
+RUN     :=
+# the command that installs the missing packages (tests/deps_check.sh replaces it)
+DEPS    := sh .ci/deps
 
-.PHONY: all deps test verify bench study study-settling report clean
+.PHONY: all deps test test-sanitize fuzz verify bench study study-settling report clean
 .SECONDARY:
 all: $(B)/mpf $(B)/render $(B)/vv
 
 # --- packages --------------------------------------------------------------
 # A stamp so that the check runs once per build tree; `make deps` forces it.
 deps:
-	@sh .ci/deps
+	@$(DEPS)
 $(B)/.deps: .ci/deps
 	@mkdir -p $(B)
-	@sh .ci/deps
+	@$(DEPS)
 	@touch $@
 
 # --- the solver library and its command --------------------------------------
@@ -34,7 +55,7 @@ SOLVER_OBJ := $(SOLVER_SRC:%.c=$(B)/%.o)
 $(B)/libsolver.a: $(SOLVER_OBJ)
 	$(AR) rcs $@ $^
 $(B)/mpf: $(B)/solver/mpf.o $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS)
 
 # --- the data library: the solver's files read, results written (issue 12) -----
 # The data flow is solver -> data -> verify -> figures/report: libdata links
@@ -51,25 +72,70 @@ VERIFY_OBJ := $(VERIFY_SRC:%.c=$(B)/%.o)
 $(B)/libverify.a: $(VERIFY_OBJ)
 	$(AR) rcs $@ $^
 $(B)/vv: $(B)/verify/vv.o $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(DATA_LIBS)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS)
 
 # --- the off-screen renderer ---------------------------------------------------
-$(B)/figures/%.o: CFLAGS += $(shell pkg-config --cflags osmesa libpng 2>/dev/null)
+$(B)/figures/%.o: EXTRA_CFLAGS = $(RENDER_CFLAGS)
 $(B)/render: $(B)/figures/render.o $(B)/figures/render_io.o $(B)/libdata.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(shell pkg-config --libs osmesa libpng 2>/dev/null) $(LDLIBS) $(DATA_LIBS)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(RENDER_LIBS) $(BUILD_LIBS) $(DATA_LIBS)
 
 $(B)/%.o: %.c $(B)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Isolver -Idata -Iverify -DSRCDIR=\"$(CURDIR)\" -c -o $@ $<
+	$(CC) $(BUILD_CFLAGS) $(EXTRA_CFLAGS) -Isolver -Idata -Iverify -DSRCDIR=\"$(CURDIR)\" -c -o $@ $<
 
 # --- unit tests ----------------------------------------------------------------
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 $(B)/tests/%: $(B)/tests/%.o $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(DATA_LIBS) $(CMOCKA)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS) $(CMOCKA)
 
-test: $(TEST_BIN) $(B)/mpf $(B)/render
-	@sh tests/run.sh $(TEST_BIN)
+test: $(TEST_BIN) $(B)/mpf $(B)/render $(B)/vv
+	@sh tests/run.sh $(B) $(TEST_BIN)
+
+# --- sanitizers ---
+# `make test-sanitize`: make test again in $(B)/san (its own build folder), every
+# cmocka suite and every shell check built with AddressSanitizer and
+# UndefinedBehaviorSanitizer; any report fails the check it comes from. The leaks
+# inside OSMesa itself (about 480 bytes, render_check.sh) are suppressed by
+# tests/lsan.supp. In .ci/run.
+SAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+.PHONY: test-sanitize
+test-sanitize:
+	@ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(MAKE) --no-print-directory B=$(B)/san CFLAGS='$(SAN_FLAGS)' test
+
+# --- fuzzing ---
+# `make fuzz`: libFuzzer (clang, with ASan and UBSan) on the case parser,
+# tests/fuzz_case.c, for FUZZ_TIME seconds (make fuzz FUZZ_TIME=600). The corpus,
+# $(B)/fuzz/corpus, grows from the seeds verify/*.ini, verify/study/*.ini and
+# reference/*.ini. The text is parsed from memory; relative includes resolve into
+# $(B)/fuzz/root (copies of reference/*.ini). A crash or a hang (over 10 s) stops it
+# with status 1 and the input in $(B)/fuzz/crash-* or timeout-*; re-run one with
+# $(B)/fuzz/fuzz_case FILE. Its packages (clang, libFuzzer) come with .ci/deps fuzz.
+FUZZ_TIME  := 60
+FUZZ_CC    := clang
+FUZZ_SEEDS := $(wildcard verify/*.ini verify/study/*.ini reference/*.ini)
+FUZZ_DIR    = $(abspath $(B))/fuzz
+$(B)/.deps-fuzz: .ci/deps
+	@mkdir -p $(B)
+	@$(DEPS) fuzz
+	@touch $@
+$(B)/fuzz/fuzz_case: tests/fuzz_case.c solver/case.c solver/status.c solver/case.h solver/status.h \
+                     $(B)/.deps $(B)/.deps-fuzz
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) -std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
+	  -fno-sanitize-recover=all $(PKG_CFLAGS) -Isolver -o $@ tests/fuzz_case.c solver/case.c \
+	  solver/status.c $(PKG_LIBS)
+.PHONY: fuzz
+fuzz: $(B)/fuzz/fuzz_case
+	@rm -rf $(FUZZ_DIR)/root $(FUZZ_DIR)/seeds
+	@mkdir -p $(FUZZ_DIR)/root/verify $(FUZZ_DIR)/root/reference $(FUZZ_DIR)/seeds $(FUZZ_DIR)/corpus
+	@cp reference/*.ini $(FUZZ_DIR)/root/reference/
+	@cp $(FUZZ_SEEDS) $(FUZZ_DIR)/seeds/
+	CASE_FUZZ_ROOT=$(FUZZ_DIR)/root $(B)/fuzz/fuzz_case -max_total_time=$(FUZZ_TIME) -timeout=10 \
+	  -max_len=8192 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=$(FUZZ_DIR)/ \
+	  $(FUZZ_DIR)/corpus $(FUZZ_DIR)/seeds
 
 # --- report ---
 # `make figures`: out/figures/*.png and *.pdf (gnuplot scripts figures/*.gp, particle
@@ -79,7 +145,7 @@ test: $(TEST_BIN) $(B)/mpf $(B)/render
 # O=DIR points them at another output folder.
 REPORT_OBJ := $(patsubst %.c,$(B)/%.o,$(wildcard report/*.c))
 $(B)/report-values: $(REPORT_OBJ) $(B)/libdata.a $(B)/libsolver.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS) $(DATA_LIBS)
+	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS)
 .PHONY: figures
 figures: $(B)/report-values $(B)/render
 	@sh figures/figures.sh $(B) $(O)
@@ -116,10 +182,10 @@ STUDY_res_wide         := res=0.045
 STUDY_ROWS := $(STUDY_VARIANTS:%=$(O)/study/%/row.csv)
 $(O)/study/%/row.csv: verify/study/study.sh verify/study/film.ini verify/study/drop.ini reference/table1.ini $(B)/mpf
 	@echo "study: $* ($(STUDY_$*))"
-	@sh verify/study/study.sh variant $* "$(STUDY_$*)" $(B) $(O)/study
+	@RUN="$(RUN)" sh verify/study/study.sh variant $* "$(STUDY_$*)" $(B) $(O)/study
 # hypothesis 6: period against amplitude (uses the harness's oscillation fit)
 $(O)/study/amplitude/amplitude.csv: verify/study/amplitude.sh verify/droplet_oscillation.ini $(B)/mpf $(B)/vv
-	@sh verify/study/amplitude.sh $(B) $(O)/study/amplitude
+	@RUN="$(RUN)" sh verify/study/amplitude.sh $(B) $(O)/study/amplitude
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
 study-settling: $(B)/mpf
 	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "data.h"
+#include "output.h"
 
 struct json_object *data_json_num(double v)
 {
@@ -73,14 +74,15 @@ int data_json_write(const char *path, struct json_object *o, struct mpf_error *e
 							  JSON_C_TO_STRING_NOSLASHESCAPE);
 	if (!text)
 		return mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
-	FILE *f = fopen(path, "w");
-	if (!f)
-		return mpf_fail(err, MPF_EIO, "%s: cannot write", path);
-	fputs(text, f);
-	fputc('\n', f);
-	if (fclose(f) != 0)
-		return mpf_fail(err, MPF_EIO, "%s: write failed", path);
-	return MPF_OK;
+	/* atomic (issue 11): a temporary file beside path, renamed when complete, so that
+	   a later reader never sees half a results.json */
+	struct output_file out;
+	int st = output_open(&out, path, err);
+	if (st)
+		return st;
+	fputs(text, out.f);
+	fputc('\n', out.f);
+	return output_commit(&out, err);
 }
 
 int data_json_read(const char *path, struct json_object **o, struct mpf_error *err)

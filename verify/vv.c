@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "output.h"
 #include "vv.h"
 
 #define MAX_CASES 16
