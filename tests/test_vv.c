@@ -37,25 +37,99 @@ static void test_sigma_oscillation(void **state)
 	assert_true(fabs(2 * M_PI * sqrt(R * R * R / (6 * s)) - 1.4) < 1e-12);
 }
 
-/* ekin = exp(-t) falls below 0.1 of its maximum at t = ln 10; the pressure relaxes
-   much faster and carries noise, so the rule picks the first window past ln 10. */
-static void test_equilibrium(void **state)
+/* The error model of issue 8 on synthetic data whose answers are known. */
+static void test_combine(void **state)
 {
 	(void)state;
-	enum { N = 501 };
-	double t[N], p[N], ek[N], q[N];
+	struct vv_mean m;
+	/* three values whose scatter (sd 1) exceeds their errors (0.1): se = 1 / sqrt 3,
+	   chi2 = 2 / 0.01 over 2 dof */
+	double x[] = { 1, 2, 3 }, e[] = { 0.1, 0.1, 0.1 };
+	vv_combine(x, e, 3, &m);
+	assert_true(fabs(m.mean - 2) < 1e-15 && fabs(m.sd - 1) < 1e-15);
+	assert_true(fabs(m.se - 1 / sqrt(3.0)) < 1e-15);
+	assert_true(fabs(m.chi2 - 200) < 1e-9 && m.dof == 2);
+	/* errors larger than the scatter: the errors set the se */
+	double e2[] = { 3, 3, 3 };
+	vv_combine(x, e2, 3, &m);
+	assert_true(fabs(m.se - 3 / sqrt(3.0)) < 1e-15);
+	/* an unknown error: no chi2; a missing value is left out */
+	double x3[] = { 1, NAN, 3 }, e3[] = { 0.5, 0.5, NAN };
+	vv_combine(x3, e3, 3, &m);
+	assert_int_equal(m.n, 2);
+	assert_true(isnan(m.chi2) && m.dof == 0);
+	assert_true(fabs(m.se - 1) < 1e-15);  /* sd = sqrt 2, se = sqrt(2 / 2) */
+}
+
+/* Block averaging and the inefficiency see correlation that white-noise formulas miss:
+   an AR(1) series with rho = 0.9 has g = (1 + rho) / (1 - rho) = 19. */
+static void test_correlated_errors(void **state)
+{
+	(void)state;
+	enum { N = 1 << 15 };
+	static double y[N], t[N];
+	unsigned long long r = 7;
+	double v = 0;
+	for (int i = 0; i < N; i++) {
+		double u = 0;
+		for (int k = 0; k < 12; k++) {
+			r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+			u += (double)(r >> 11) / 9007199254740992.0;
+		}
+		v = 0.9 * v + (u - 6.0);
+		y[i] = v;
+		t[i] = i;
+	}
+	double g = vv_inefficiency(y, N);
+	print_message("  AR(1), rho 0.9: g = %.2f (19 expected)\n", g);
+	assert_true(g > 15 && g < 23);
+	struct vv_tavg a;
+	assert_int_equal(vv_time_average(t, y, N, 0, N, &a), 0);
+	/* white-noise sem would be sd / sqrt(N); the block sem is about sqrt(g) times that */
+	double sd = 1 / sqrt(1 - 0.81), white = sd / sqrt((double)N);
+	print_message("  block se / white se = %.2f (sqrt 19 = 4.36 expected)\n", a.se / white);
+	assert_true(a.se > 3 * white && a.se < 6 * white);
+	/* the rule's false alarms on trend-free correlated noise: 0.3% at 3 standard errors
+	   of the drift, more where the block se is itself uncertain; at most 2% of 400 */
+	int alarms = 0;
+	for (int rep = 0; rep < 400; rep++) {
+		enum { M = 2048 };
+		for (int i = 0; i < M; i++) {
+			double u = 0;
+			for (int k = 0; k < 12; k++) {
+				r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+				u += (double)(r >> 11) / 9007199254740992.0;
+			}
+			v = 0.9 * v + (u - 6.0);
+			y[i] = v;
+		}
+		assert_int_equal(vv_time_average(t, y, M, 0, M, &a), 0);
+		alarms += !a.settled;
+	}
+	print_message("  trend-free AR(1) series called unsettled: %d of 400\n", alarms);
+	assert_true(alarms <= 8);
+}
+
+/* The equilibrium rule: a drift beyond 3 of its standard errors (sqrt 12 se of the
+   mean) and beyond 1% of the mean is not settled. */
+static void test_drift(void **state)
+{
+	(void)state;
+	enum { N = 101 };
+	double t[N], y[N], z[N];
 	for (int i = 0; i < N; i++) {
 		t[i] = 0.01 * i;
-		ek[i] = exp(-t[i]);
-		p[i] = 2 + 0.5 * exp(-t[i] / 0.3) + (i % 2 ? 0.01 : -0.01);  /* noise without a trend */
-		q[i] = 2 + t[i];  /* drifts for ever */
+		y[i] = 2 + (i % 2 ? 0.01 : -0.01);    /* noise, no trend */
+		z[i] = 2 + 0.05 * t[i] + (i % 2 ? 0.001 : -0.001);  /* drifts 0.05 = 2.5% */
 	}
-	long i0 = vv_equilibrium(t, p, ek, N, 0.5, 1.0, 0.1);
-	assert_int_equal(i0, (long)ceil(100 * log(10.0)));
-	assert_int_equal(vv_equilibrium(t, q, ek, N, 0.5, 1.0, 0.1), -1);
-	/* settled only at t = 4.6, too late for an average over 1.0 before t = 5 */
-	assert_int_equal(vv_equilibrium(t, p, ek, N, 0.5, 1.0, exp(-4.6)), -1);
-	assert_true(vv_equilibrium(t, p, ek, N, 0.5, 0.3, exp(-4.6)) > 0);
+	struct vv_tavg a;
+	assert_int_equal(vv_time_average(t, y, N, 0, 1, &a), 0);
+	assert_true(a.settled);
+	assert_int_equal(vv_time_average(t, z, N, 0, 1, &a), 0);
+	assert_true(fabs(a.drift - 0.05) < 1e-3);
+	assert_false(a.settled);
+	assert_true(vv_settled(0.10, 0.01, 2.0));    /* within 3 sqrt(12) se = 0.104 */
+	assert_false(vv_settled(0.11, 0.01, 2.0));   /* beyond that and 1% of 2 */
 }
 
 static void test_energy_measures(void **state)
@@ -105,7 +179,7 @@ static void test_case_runs(void **state)
 {
 	(void)state;
 	const char *path = tmp_write("good.ini", case_text("method = laplace\nrealisations = 2\nperturb = 1e-9\n"
-							   "eq_window = 0.5\neq_ekin_fraction = 0.1\navg_window = 1\n"
+							   "avg_window = 1\n"
 							   "radii = 0.1 0.2 0.3\nci_radii = 0.1 0.2\nci_t_end = 1.5\n"
 							   "variant = moving translate=0.3,0.1\n"));
 	struct vv_case vc;
@@ -185,6 +259,31 @@ static void test_gate(void **state)
 	/* another subset has nothing recorded */
 	assert_int_equal(vv_gate_apply(gate, paper, "full", b, 2, &ck, &r, &err), MPF_OK);
 	assert_string_equal(r.failures[0], "a.sigma: not recorded");
+	/* consistency: enforced by gate.ini, max/min of the listed sigmas */
+	assert_int_equal(vv_table_load(gate, tmp_write("gate.ini", "[regression]\nk_sd = 4\nrel_floor = 0.01\n"
+						       "k_se = 3\nmax_rel = 0.05\n[consistency]\nenforced = yes\n"
+						       "benchmarks = a b\nmax_over_min = 1.25\n[reproduction]\n"
+						       "benchmarks = a b\n"), &err), MPF_OK);
+	b[0].sigma = 0.040;
+	b[1].sigma = 0.049;
+	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 2, &ck, &r, &err), MPF_OK);
+	assert_true(r.consistency_enforced && r.consistency_pass);
+	assert_true(fabs(r.consistency_ratio - 1.225) < 1e-12);
+	b[1].sigma = 0.051;
+	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 2, &ck, &r, &err), MPF_OK);
+	assert_false(r.consistency_pass);
+	/* the record rule: k_se se, capped at max_rel of the value */
+	b[0].sigma_err = 0.0005;  /* 3 se = 0.0015 < 5% of 0.040 */
+	b[1].sigma_err = 0.002;   /* 3 se = 0.006 > 5% of 0.051 = 0.00255: capped */
+	char *text = NULL;
+	size_t len = 0;
+	FILE *f = open_memstream(&text, &len);
+	struct vv_checks none = { 0 };
+	assert_int_equal(vv_gate_record(f, gate, "ci", b, 2, &none), MPF_OK);
+	fclose(f);
+	assert_non_null(strstr(text, "a.sigma = 0.04 0.0015\n"));
+	assert_non_null(strstr(text, "b.sigma = 0.051 0.00255  # capped"));
+	free(text);
 	/* gate.ini rejects unknown keys, naming file and line */
 	assert_int_not_equal(vv_table_load(gate, tmp_write("gate.ini", "[regression]\nk_sd = 4\nslack = 2\n"), &err),
 			     MPF_OK);
@@ -198,7 +297,9 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_sigma_oscillation),
-		cmocka_unit_test(test_equilibrium),
+		cmocka_unit_test(test_combine),
+		cmocka_unit_test(test_correlated_errors),
+		cmocka_unit_test(test_drift),
 		cmocka_unit_test(test_energy_measures),
 		cmocka_unit_test_setup_teardown(test_case_errors, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_case_runs, tmp_setup, tmp_teardown),

@@ -65,6 +65,9 @@ static void write_bench(struct json_object *o, const struct vv_bench *b, const s
 	data_json_add_num(j, "sigma_err", b->sigma_err);
 	data_json_add_num(j, "sigma_spread", b->sigma_spread);
 	data_json_add_nums(j, "sigma_realisations", b->sigma_k, b->nk);
+	/* the realisations' scatter against their within-run errors (issue 8) */
+	data_json_add_num(j, "scatter_chi2", b->scatter_chi2);
+	data_json_add_num(j, "scatter_dof", b->scatter_dof);
 	for (int e = 0; e < paper->n; e++)
 		if (strcmp(paper->sec[e], b->name) == 0) {
 			char key[96];
@@ -197,6 +200,11 @@ static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs
 	       g->regression_pass ? "PASS" : "FAIL");
 	for (int i = 0; i < g->nfail; i++)
 		printf("%s%s", i ? "; " : ": ", g->failures[i]);
+	printf("\ngate: consistency (%s) %s: max/min of the sigmas %.3f (limit %g)",
+	       g->consistency_enforced ? "enforced" : "not enforced", g->consistency_pass ? "PASS" : "FAIL",
+	       g->consistency_ratio, g->consistency_limit);
+	for (int i = 0; i < g->nconsist; i++)
+		printf("; %s", g->consist[i]);
 	printf("\ngate: reproduction (%s) %s", g->reproduction_enforced ? "enforced" : "not enforced", g->verdict);
 	for (int i = 0; i < g->nreason; i++)
 		printf("%s%s", i ? "; " : ": ", g->reasons[i]);
@@ -283,6 +291,24 @@ int main(int argc, char **argv)
 		    vv_check_case(&vc[c], runs[c], nruns[c], &b[c], datadir, &ck, &err))
 			goto fail;
 	}
+	/* Are the error bars right? Pooled over every benchmark (and radius), the
+	   realisations' scatter about their mean against their within-run errors: the
+	   ratio sqrt(chi2 / dof) is 1 when the within-run errors describe the scatter, and
+	   must lie within a factor VV_ERRBAR_FACTOR (issue 8). */
+	{
+		double chi2 = 0;
+		int dof = 0;
+		for (int c = 0; c < nc; c++)
+			if (b[c].scatter_dof > 0 && isfinite(b[c].scatter_chi2)) {
+				chi2 += b[c].scatter_chi2;
+				dof += b[c].scatter_dof;
+			}
+		double ratio = dof ? sqrt(chi2 / dof) : NAN;
+		vv_check_add(&ck, "all.error_bars", fmax(ratio, 1.0 / ratio), 0.0, VV_ERRBAR_FACTOR, 1,
+			     "pooled over %d degrees of freedom, the realisations scatter %.2f times what their "
+			     "within-run errors predict (1 when right; limit: a factor %g either way)",
+			     dof, ratio, VV_ERRBAR_FACTOR);
+	}
 	struct vv_gate g;
 	if (vv_gate_apply(gate, paper, subset, b, nc, &ck, &g, &err))
 		goto fail;
@@ -299,7 +325,8 @@ int main(int argc, char **argv)
 		}
 		printf("expected values recorded in %s\n", record);
 	}
-	rc = (g.regression_enforced && !g.regression_pass) || (g.reproduction_enforced && !g.reproduction_pass);
+	rc = (g.regression_enforced && !g.regression_pass) || (g.reproduction_enforced && !g.reproduction_pass) ||
+	     (g.consistency_enforced && !g.consistency_pass);
 	goto done;
 fail:
 	fprintf(stderr, "vv: %s\n", err.msg);

@@ -46,7 +46,7 @@ struct vv_case {
 	int nradii;
 	double t_end;                  /* of the runs (default: the case's t_end) */
 	double fit_t0, fit_t1;         /* oscillation: fit window */
-	double eq_window, eq_ekin_fraction, avg_window;  /* equilibrium rule, averaging */
+	double avg_window;             /* static benchmarks: average over the last avg_window */
 	double inner_gap[2], outer_gap[2], wall_margin;  /* menisci */
 	struct vv_variant variant[VV_MAX_VARIANTS];
 	int nvariants;
@@ -94,7 +94,12 @@ struct vv_item {
 };
 struct vv_bench {
 	char name[64], method[32];
-	double sigma, sigma_err, sigma_spread;   /* mean, fit error, sd over realisations */
+	/* mean over the realisations, its standard error (vv_combine), sd over realisations */
+	double sigma, sigma_err, sigma_spread;
+	/* the realisations' scatter against their within-run errors: chi-square and its
+	   degrees of freedom (0: not available), pooled over groups (radii) */
+	double scatter_chi2;
+	int scatter_dof;
 	double sigma_k[VV_MAX_REAL];
 	int nk;
 	double *run_sigma;             /* per run (NAN where a run gives none) */
@@ -126,6 +131,43 @@ struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double val
 			      double limit, int upper, const char *fmt, ...)
 	__attribute__((format(printf, 7, 8)));
 
+/* --- the error model and shared pieces of the methods (vv_stats.c) --- */
+/* The equilibrium rule of the static benchmarks (issue 8), fixed before any sigma was
+   looked at: over the averaging window, the drift (least-squares slope times the
+   window) of the observable is at most VV_DRIFT_SE of its own standard errors (not
+   detectable in the noise) or at most VV_DRIFT_REL of the mean (negligible). For
+   samples spread evenly over the window the drift's standard error is sqrt(12) times
+   that of the mean, correlation included (the same block factor scales both). */
+#define VV_DRIFT_SE 3.0
+#define VV_DRIFT_REL 0.01
+struct vv_mean {
+	double mean, se, sd, erms, chi2;  /* erms: rms of the within-run errors */
+	int n, dof;
+};
+/* x_k with within-run errors e_k (NaN: none): se = sqrt(max(sd^2, erms^2) / n);
+   chi2 = sum (x_k - mean)^2 / e_k^2 with n - 1 dof (NaN unless every e_k is known). */
+void vv_combine(const double *x, const double *e, int n, struct vv_mean *m);
+void vv_put_mean(struct vv_bench *b, const struct vv_mean *m);
+double vv_mean(const double *a, int n, double *sd);
+/* Indices [i0, i1) of the samples with t in [t0, t1]. */
+void vv_window(const double *t, size_t n, double t0, double t1, size_t *i0, size_t *i1);
+/* Least-squares slope of y(t) times the span of t (NaN for fewer than 3 samples). */
+double vv_drift(const double *t, const double *y, size_t n);
+int vv_settled(double drift, double se, double mean);
+/* Statistical inefficiency g = 1 + 2 sum_k rho_k of a series (residuals of a fit):
+   the factor by which correlation inflates a variance computed as if white. */
+double vv_inefficiency(const double *r, size_t n);
+/* A time average over [t0, t1]: mean, block-averaged standard error, drift, settled. */
+struct vv_tavg {
+	double mean, se, drift;
+	size_t n;
+	int settled;
+};
+int vv_time_average(const double *t, const double *y, size_t n, double t0, double t1, struct vv_tavg *a);
+int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
+		   const double **cols, int ncols, struct mpf_error *err);
+FILE *vv_data_open(const char *datadir, const char *name, const char *suffix, struct mpf_error *err);
+
 /* --- the benchmark methods (vv_bench.c), a registry like the solver's models --- */
 struct vv_method {
 	const char *name, *doc;
@@ -133,17 +175,20 @@ struct vv_method {
 		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
 };
 const struct vv_method *vv_method_find(const char *name);
+int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
+			 struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
+int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
+		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
+int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
+		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
+int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
+		  struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
 
 /* Pure pieces, unit-tested in tests/test_vv.c. */
 /* Eq. (12) generalised to mode n = 2 in 2D: sigma = rho R^3 (omega^2 + gamma^2) / 6,
    the error propagated from the (uncorrelated) errors of omega and gamma. */
 void vv_sigma_oscillation(double rho, double R, double omega, double err_omega, double gamma,
 			  double err_gamma, double *sigma, double *err);
-/* First sample i0 where [t_i0, t_i0 + window] has |slope of p| avg_window < sd(p) and
-   max ekin <= frac max ekin (whole run), with t_i0 + avg_window within the run; -1
-   if none. */
-long vv_equilibrium(const double *t, const double *p, const double *ekin, size_t n,
-		    double window, double avg_window, double frac);
 /* Largest rise of e above its running minimum (0 for a non-increasing e). */
 double vv_max_rise(const double *e, size_t n);
 /* Largest |de/dt| by forward differences. */
@@ -165,8 +210,16 @@ int vv_table_load(struct vv_table *t, const char *path, struct mpf_error *err);
 const char *vv_table_get(const struct vv_table *t, const char *sec, const char *key);
 double vv_table_num(const struct vv_table *t, const char *sec, const char *key);
 
+/* The realisations' scatter against their within-run errors, pooled: within this
+   factor either way the error bars are called right (issue 8). */
+#define VV_ERRBAR_FACTOR 1.5
 struct vv_gate {
 	int regression_pass, reproduction_pass;
+	/* consistency (issue 8): the sigmas of gate.ini's [consistency] benchmarks agree,
+	   max/min <= max_over_min; enforced when gate.ini says so */
+	int consistency_pass, consistency_enforced, nconsist;
+	double consistency_ratio, consistency_limit;
+	char consist[8][160];
 	char failures[64][256];
 	int nfail;
 	char reasons[16][256];

@@ -24,7 +24,7 @@ struct vkey {
 
 #define F(f) offsetof(struct vv_case, f), sizeof(((struct vv_case *)0)->f)
 static const struct vkey vkeys[] = {
-	{ "method", T_WORD, F(method), 0, 0, "analysis: oscillation | laplace | menisci" },
+	{ "method", T_WORD, F(method), 0, 0, "analysis: oscillation | laplace | menisci | film" },
 	{ "data_name", T_WORD, F(data_name), 0, 0, "stem of the figure-data files (default: the case name)" },
 	{ "checks", T_WORDS, F(checks), 0, 0, "checks that apply: kernel clustering conservation es_final" },
 	{ "galilean", T_WORD, F(galilean), 0, 0, "variant whose sigma must equal realisation 1's (Galilean invariance)" },
@@ -35,8 +35,6 @@ static const struct vkey vkeys[] = {
 	{ "t_end", T_NUM, F(t_end), 1e-9, 1e9, "end time of the runs (default: the case's)" },
 	{ "fit_t0", T_NUM, F(fit_t0), 0, 1e9, "start of the fit window" },
 	{ "fit_t1", T_NUM, F(fit_t1), 0, 1e9, "end of the fit window" },
-	{ "eq_window", T_NUM, F(eq_window), 1e-9, 1e9, "running window of the equilibrium rule" },
-	{ "eq_ekin_fraction", T_NUM, F(eq_ekin_fraction), 0, 1, "kinetic energy at equilibrium / its maximum, at most" },
 	{ "avg_window", T_NUM, F(avg_window), 1e-9, 1e9, "length of the time average" },
 	{ "inner_gap", T_VEC2, F(inner_gap), -1e6, 1e6, "x0 x1 of the fluid in the inner gap" },
 	{ "outer_gap", T_VEC2, F(outer_gap), -1e6, 1e6, "x0 x1 of the fluid in the outer gap" },
@@ -226,8 +224,9 @@ int vv_case_load(struct vv_case *vc, const char *path, const char *subset, struc
 		return mpf_fail(err, MPF_EINPUT, "%s: [verify] key 'method': unknown method '%s'", path, vc->method);
 	/* the keys each method reads */
 	static const char *const needs[][2] = { { "oscillation", "fit_t0 fit_t1" },
-						{ "laplace", "radii eq_window eq_ekin_fraction avg_window" },
-						{ "menisci", "inner_gap outer_gap wall_margin avg_window" } };
+						{ "laplace", "radii avg_window" },
+						{ "menisci", "inner_gap outer_gap wall_margin avg_window" },
+						{ "film", "avg_window" } };
 	for (size_t m = 0; m < sizeof needs / sizeof needs[0]; m++)
 		for (size_t i = 0; i < NVKEYS && !strcmp(needs[m][0], vc->method); i++) {
 			size_t len = strlen(vkeys[i].name);

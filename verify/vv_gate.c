@@ -60,6 +60,8 @@ int vv_table_load(struct vv_table *t, const char *path, struct mpf_error *err)
 {
 	/* gate.ini has a fixed set of keys; paper.ini is a table of numbers by benchmark */
 	static const char *const gate_keys[] = { "regression.enforced", "regression.k_sd", "regression.rel_floor",
+						 "regression.k_se", "regression.max_rel",
+						 "consistency.enforced", "consistency.benchmarks", "consistency.max_over_min",
 						 "reproduction.enforced", "reproduction.benchmarks",
 						 "expected.full.*", "expected.ci.*", NULL };
 	const char *base = strrchr(path, '/');
@@ -183,6 +185,36 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 		snprintf(g->reasons[g->nreason++], sizeof g->reasons[0], "max/min of the sigmas %.3f > %g", smax / smin,
 			 ratio);
 	g->reproduction_pass = g->nreason == 0;
+
+	/* consistency: the listed sigmas agree with each other (whatever the paper says) */
+	const char *clist = vv_table_get(gate, "consistency", "benchmarks");
+	g->consistency_limit = vv_table_num(gate, "consistency", "max_over_min");
+	g->consistency_ratio = NAN;
+	g->consistency_pass = 1;
+	if (clist && isfinite(g->consistency_limit)) {
+		snprintf(buf, sizeof buf, "%s", clist);
+		double cmin = INFINITY, cmax = -INFINITY;
+		for (char *w = strtok(buf, " \t"); w; w = strtok(NULL, " \t")) {
+			const struct vv_bench *x = NULL;
+			for (int i = 0; i < nb; i++)
+				if (strcmp(b[i].name, w) == 0)
+					x = &b[i];
+			if (!x || !isfinite(x->sigma)) {
+				if (g->nconsist < 8)
+					snprintf(g->consist[g->nconsist++], sizeof g->consist[0], "%s: %s", w,
+						 x ? "no sigma" : "not judged in this run");
+				g->consistency_pass = 0;
+				continue;
+			}
+			cmin = fmin(cmin, x->sigma);
+			cmax = fmax(cmax, x->sigma);
+		}
+		g->consistency_ratio = cmax / cmin;
+		if (!(g->consistency_ratio <= g->consistency_limit))
+			g->consistency_pass = 0;
+	}
+	const char *ce = vv_table_get(gate, "consistency", "enforced");
+	g->consistency_enforced = ce && strcmp(ce, "yes") == 0;
 	const char *re = vv_table_get(gate, "regression", "enforced"), *pe = vv_table_get(gate, "reproduction", "enforced");
 	g->regression_enforced = !re || strcmp(re, "no") != 0;   /* enforced unless said otherwise */
 	g->reproduction_enforced = pe && strcmp(pe, "yes") == 0;
@@ -194,12 +226,17 @@ int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, con
 		   int nb, const struct vv_checks *ck)
 {
 	double k = vv_table_num(gate, "regression", "k_sd"), rel = vv_table_num(gate, "regression", "rel_floor");
-	if (isnan(k) || isnan(rel))
+	double kse = vv_table_num(gate, "regression", "k_se"), mrel = vv_table_num(gate, "regression", "max_rel");
+	if (isnan(k) || isnan(rel) || isnan(kse) || isnan(mrel))
 		return MPF_EINPUT;
 	fprintf(f, "[expected.%s]\n", subset);
-	for (int i = 0; i < nb; i++)
-		fprintf(f, "%s.sigma = %.6g %.3g\n", b[i].name, b[i].sigma,
-			fmax(k * b[i].sigma_spread, rel * fabs(b[i].sigma)));
+	/* sigma: k_se standard errors (every known source of scatter, vv_combine), at most
+	   max_rel of the value; where the cap binds, the precision is short of the target */
+	for (int i = 0; i < nb; i++) {
+		double tol = kse * b[i].sigma_err, cap = mrel * fabs(b[i].sigma);
+		fprintf(f, "%s.sigma = %.6g %.3g%s\n", b[i].name, b[i].sigma, isfinite(tol) ? fmin(tol, cap) : cap,
+			isfinite(tol) && tol <= cap ? "" : "  # capped: k_se * se exceeds max_rel");
+	}
 	for (size_t i = 0; i < ck->n; i++) {
 		const struct vv_check *c = &ck->c[i];
 		if (c->pass)

@@ -1,0 +1,100 @@
+/* The flat film (reproduction study, hypothesis 1; issue 8): a periodic film with two
+   free surfaces, at rest after its settling phase. Its surface stress, the tension a
+   Laplace pressure feels, is sigma = (int p_yy - p_xx dA) / (2 L_x) from the exact pair
+   virial (solver/diagnostics.c sim_virial); the surface energy (E_s + E_P) / (2 L_x)
+   is kept beside it (on a lattice the two differ). Each realisation is averaged over
+   its last avg_window with block-averaged errors, the equilibrium rule (vv.h) is
+   checked on the stress, and the realisations are combined with vv_combine. */
+#include <math.h>
+#include <string.h>
+
+#include "vv.h"
+
+int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
+		  struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err)
+{
+	const struct case_params *c = &vc->c;
+	double Lx = c->periodic_x[1] - c->periodic_x[0];
+	if (!(Lx > 0))
+		return mpf_fail(err, MPF_EINPUT, "%s: method film needs periodic_x", vc->path);
+	double errk[VV_MAX_REAL], en[VV_MAX_REAL], drift[VV_MAX_REAL], still[VV_MAX_REAL];
+	int K = 0, st;
+	FILE *f = vv_data_open(datadir, vc->data_name, "_film.csv", err);
+	if (!f)
+		return err->code;
+	fprintf(f, "# %s: surface stress (int p_yy - p_xx dA) / (2 Lx) and surface energy (Es + Ep) / (2 Lx)\n"
+		"run,t,stress,energy\n", vc->name);
+	for (int i = 0; i < nruns; i++) {
+		struct vv_run *r = &runs[i];
+		b->run_sigma[i] = NAN;
+		if (r->extra || !r->ok || K == VV_MAX_REAL)
+			continue;
+		struct data_series s;
+		const char *names[] = { "t", "pixx", "piyy", "es", "ep" };
+		const double *col[5];
+		if ((st = vv_series_cols(r, &s, names, col, 5, err))) {
+			fclose(f);
+			return st;
+		}
+		double *stress = calloc(s.n, sizeof *stress), *energy = calloc(s.n, sizeof *energy);
+		if (!stress || !energy) {
+			free(stress);
+			free(energy);
+			data_series_free(&s);
+			fclose(f);
+			return mpf_fail(err, MPF_ENOMEM, "out of memory");
+		}
+		for (size_t k = 0; k < s.n; k++) {
+			stress[k] = (col[2][k] - col[1][k]) / (2 * Lx);
+			energy[k] = (col[3][k] + col[4][k]) / (2 * Lx);
+			fprintf(f, "%s,%.6g,%.9g,%.9g\n", r->variant, col[0][k], stress[k], energy[k]);
+		}
+		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
+		struct vv_tavg as, ae;
+		int bad = vv_time_average(col[0], stress, s.n, t0, t1, &as) |
+			  vv_time_average(col[0], energy, s.n, t0, t1, &ae);
+		b->sigma_k[K] = b->run_sigma[i] = bad ? NAN : as.mean;
+		errk[K] = bad ? NAN : as.se;
+		en[K] = bad ? NAN : ae.mean;
+		drift[K] = bad ? NAN : as.drift;
+		still[K] = !bad && as.settled;
+		K++;
+		free(stress);
+		free(energy);
+		data_series_free(&s);
+	}
+	fclose(f);
+	b->nk = K;
+	struct vv_mean m;
+	vv_combine(b->sigma_k, errk, K, &m);
+	vv_put_mean(b, &m);
+	double sde, E = vv_mean(en, K, &sde);
+	int nstill = 0;
+	for (int k = 0; k < K; k++)
+		nstill += still[k] != 0;
+	vv_put(b, "surface_energy", E);
+	vv_put(b, "surface_energy_spread", sde);
+	vv_put(b, "length_x", Lx);
+	vv_put(b, "avg_window", vc->avg_window);
+	vv_put_array(b, "sigma_err_k", errk, K);
+	vv_put_array(b, "stress_drift_k", drift, K);
+	vv_put_array(b, "settled", still, K);
+	vv_put_text(b, "equilibrium_rule",
+		    "over the last %g of each run, |drift of the stress| <= max(%g sqrt(12) se, %g |mean|)", vc->avg_window,
+		    VV_DRIFT_SE, VV_DRIFT_REL);
+	vv_put_text(b, "sigma_err_note", "per run: block-averaged se of the time mean; over the realisations: "
+		    "se = sqrt(max(sd^2, rms se^2) / K)");
+	{
+		char nm[96];
+		snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
+		vv_check_add(ck, nm, K - nstill, 0, 0, 1,
+			     "realisations whose stress drifted over the last %g beyond max(%g sqrt(12) se, %g |mean|): "
+			     "%d of %d", vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, K - nstill, K);
+	}
+	if (nstill < K)
+		vv_put_text(b, "caveat", "in %d of %d realisations the stress drifts beyond the equilibrium rule",
+			    K - nstill, K);
+	snprintf(b->summary, sizeof b->summary, "surface stress %.4f +- %.4f, surface energy %.4f, settled %d/%d",
+		 b->sigma, b->sigma_err, E, nstill, K);
+	return MPF_OK;
+}

@@ -1,0 +1,215 @@
+/* Capillary pressure (seed section 3.2): disks at rest, the interior pressure against
+   1/R, the 2D Young-Laplace law P_in = sigma / R + c (Eq. (13)), fitted by weighted
+   least squares. The measure of record is the mechanical (virial) pressure of the
+   interior particles (pm_int); the paper's Eq. (6) pressure (p_int) is fitted beside
+   it: in the disordered bulk of a relaxed drop the many-body force does not vanish and
+   Eq. (6) omits the tension it carries, so it reads high (reproduction study).
+   Each run is averaged over its last avg_window (the runs settle first, by the case's
+   settle_* keys); the equilibrium rule (vv.h) is checked on pm_int in every run. Per
+   radius: mean over the realisations with vv_combine; the fit's slope error is
+   Birge-scaled when chi2/dof > 1. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fit.h"
+#include "vv.h"
+
+struct lap {
+	double R, vmax;
+	struct vv_tavg pm, p, pl;
+	int ok;
+};
+
+static int fit_radii(const double *R, const double *p, const double *e, int n, struct fit_line *fl)
+{
+	double x[VV_MAX_RADII], y[VV_MAX_RADII], w[VV_MAX_RADII];
+	int m = 0;
+	for (int i = 0; i < n; i++)
+		if (isfinite(p[i]) && e[i] > 0) {
+			x[m] = 1.0 / R[i];
+			y[m] = p[i];
+			w[m++] = 1.0 / (e[i] * e[i]);
+		}
+	if (m < 2)
+		return FIT_EINPUT;
+	int st = fit_line(x, y, w, m, fl);
+	/* an imperfect line (finite-size terms beyond sigma/R) shows as chi2/dof > 1: scale
+	   the errors by its square root (Birge ratio) rather than trust the weights alone */
+	if (!st && fl->dof > 0 && fl->chi2 > fl->dof) {
+		double k = sqrt(fl->chi2 / fl->dof);
+		fl->err_slope *= k;
+		fl->err_intercept *= k;
+	}
+	return st;
+}
+
+int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
+		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err)
+{
+	const struct case_params *c = &vc->c;
+	int nr = vc->nradii, K = vc->realisations, st;
+	double rho = c->mass / (c->l0 * c->l0);
+	struct lap L[VV_MAX_RADII][VV_MAX_REAL];
+	memset(L, 0, sizeof L);
+	for (int i = 0; i < nruns; i++) {
+		struct vv_run *r = &runs[i];
+		b->run_sigma[i] = NAN;
+		if (r->extra || !r->ok)
+			continue;
+		int ri = i / K, k = i % K;
+		struct data_series s;
+		const char *names[] = { "t", "p_int", "p_layer", "vmax", "pm_int" };
+		const double *col[5];
+		if ((st = vv_series_cols(r, &s, names, col, 5, err)))
+			return st;
+		struct lap *l = &L[ri][k];
+		l->R = sqrt(r->fluid * c->l0 * c->l0 / M_PI);
+		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
+		int bad = vv_time_average(col[0], col[4], s.n, t0, t1, &l->pm) |
+			  vv_time_average(col[0], col[1], s.n, t0, t1, &l->p) |
+			  vv_time_average(col[0], col[2], s.n, t0, t1, &l->pl);
+		struct vv_tavg vm;
+		vv_time_average(col[0], col[3], s.n, t0, t1, &vm);
+		l->vmax = vm.mean;
+		l->ok = !bad;
+		data_series_free(&s);
+	}
+	/* per radius: the realisations combined, for both measures */
+	double R[VV_MAX_RADII], pm[VV_MAX_RADII], em[VV_MAX_RADII], p6[VV_MAX_RADII], e6[VV_MAX_RADII];
+	double pl[VV_MAX_RADII], vm[VV_MAX_RADII], set[VV_MAX_RADII], drift[VV_MAX_RADII];
+	double chi2 = 0, chi2_6 = 0;
+	int dof = 0, dof6 = 0, nset = 0;
+	for (int i = 0; i < nr; i++) {
+		double a[VV_MAX_REAL], ae[VV_MAX_REAL], b6[VV_MAX_REAL], be[VV_MAX_REAL], d[VV_MAX_REAL];
+		double rr = 0, ll = 0, vv = 0;
+		int m = 0, allset = 1;
+		for (int k = 0; k < K; k++) {
+			struct lap *l = &L[i][k];
+			a[k] = l->ok ? l->pm.mean : NAN;
+			ae[k] = l->ok ? l->pm.se : NAN;
+			b6[k] = l->ok ? l->p.mean : NAN;
+			be[k] = l->ok ? l->p.se : NAN;
+			d[k] = l->ok ? l->pm.drift : NAN;
+			if (l->ok) {
+				rr += l->R;
+				ll += l->pl.mean;
+				vv += l->vmax;
+				m++;
+			}
+			allset &= l->ok && l->pm.settled;
+		}
+		struct vv_mean mm, m6;
+		vv_combine(a, ae, K, &mm);
+		vv_combine(b6, be, K, &m6);
+		pm[i] = mm.mean;
+		em[i] = mm.se;
+		p6[i] = m6.mean;
+		e6[i] = m6.se;
+		if (mm.dof) {
+			chi2 += mm.chi2;
+			dof += mm.dof;
+		}
+		if (m6.dof) {
+			chi2_6 += m6.chi2;
+			dof6 += m6.dof;
+		}
+		R[i] = m ? rr / m : vc->radii[i];
+		pl[i] = m ? ll / m : NAN;
+		vm[i] = m ? vv / m : NAN;
+		drift[i] = vv_mean(d, K, NULL);
+		set[i] = allset;
+		nset += allset;
+	}
+	struct fit_line fm, f6;
+	int fsm = fit_radii(R, pm, em, nr, &fm), fs6 = fit_radii(R, p6, e6, nr, &f6);
+	/* each realisation's own line, with its own errors: the realisations' sigmas */
+	for (int k = 0; k < K; k++) {
+		double pk[VV_MAX_RADII], sk[VV_MAX_RADII];
+		struct fit_line fk;
+		for (int i = 0; i < nr; i++) {
+			pk[i] = L[i][k].ok ? L[i][k].pm.mean : NAN;
+			sk[i] = L[i][k].ok ? L[i][k].pm.se : NAN;
+		}
+		b->sigma_k[k] = fit_radii(R, pk, sk, nr, &fk) ? NAN : fk.slope;
+	}
+	b->nk = K;
+	b->sigma = fsm ? NAN : fm.slope;
+	b->sigma_err = fsm ? NAN : fm.err_slope;
+	vv_mean(b->sigma_k, K, &b->sigma_spread);
+	b->scatter_chi2 = dof ? chi2 : NAN;
+	b->scatter_dof = dof;
+	double sig = b->sigma, par[VV_MAX_RADII], pmR[VV_MAX_RADII], p6R[VV_MAX_RADII], invR[VV_MAX_RADII];
+	for (int i = 0; i < nr; i++) {
+		/* parasitic currents against the capillary velocity scale sqrt(sigma / (rho R)) */
+		par[i] = vm[i] / sqrt(sig / (rho * R[i]));
+		pmR[i] = pm[i] * R[i];
+		p6R[i] = p6[i] * R[i];
+		invR[i] = 1.0 / R[i];
+	}
+	vv_put(b, "intercept", fsm ? NAN : fm.intercept);
+	vv_put(b, "intercept_err", fsm ? NAN : fm.err_intercept);
+	vv_put(b, "chi2_per_dof", fsm || fm.dof <= 0 ? NAN : fm.chi2 / fm.dof);
+	vv_put(b, "sigma_eq6", fs6 ? NAN : f6.slope);
+	vv_put(b, "sigma_eq6_err", fs6 ? NAN : f6.err_slope);
+	vv_put(b, "intercept_eq6", fs6 ? NAN : f6.intercept);
+	vv_put(b, "intercept_eq6_err", fs6 ? NAN : f6.err_intercept);
+	vv_put(b, "scatter_chi2_eq6", dof6 ? chi2_6 : NAN);
+	vv_put(b, "scatter_dof_eq6", dof6);
+	/* kept under the names of the earlier harness, for the report */
+	vv_put(b, "sigma_mech", b->sigma);
+	vv_put(b, "sigma_mech_err", b->sigma_err);
+	vv_put(b, "intercept_mech", fsm ? NAN : fm.intercept);
+	vv_put_array(b, "p_mech", pm, nr);
+	vv_put_array(b, "p_mech_err", em, nr);
+	vv_put_array(b, "p_mech_times_R", pmR, nr);
+	vv_put_array(b, "p_mech_drift", drift, nr);
+	vv_put(b, "radii_settled", nset);
+	vv_put_array(b, "radii", R, nr);
+	vv_put_array(b, "p_in", p6, nr);
+	vv_put_array(b, "p_in_err", e6, nr);
+	vv_put_array(b, "p_in_times_R", p6R, nr);
+	vv_put_array(b, "p_layer", pl, nr);
+	vv_put_array(b, "settled", set, nr);
+	vv_put_array(b, "vmax_equilibrium", vm, nr);
+	vv_put_array(b, "parasitic_ratio", par, nr);
+	vv_put(b, "avg_window", vc->avg_window);
+	vv_put(b, "settle_until", c->settle_until);
+	vv_put_text(b, "equilibrium_rule",
+		    "over the last %g of each run, |drift of p_mech| <= max(%g sqrt(12) se, %g |mean|)", vc->avg_window,
+		    VV_DRIFT_SE, VV_DRIFT_REL);
+	vv_put_text(b, "sigma_err_note",
+		    "per run: block-averaged se of the time mean; per radius: se = sqrt(max(sd^2, rms se^2) / K); "
+		    "slope error of the weighted fit over radii, Birge-scaled when chi2/dof > 1");
+	{
+		char nm[96];
+		snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
+		vv_check_add(ck, nm, nr - nset, 0, 0, 1,
+			     "radii whose p_mech drifted over the last %g beyond max(%g sqrt(12) se, %g |mean|) in some "
+			     "realisation: %d of %d", vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, nr - nset, nr);
+	}
+	if (nset < nr)
+		vv_put_text(b, "caveat", "%d of %d radii did not meet the equilibrium rule in every realisation",
+			    nr - nset, nr);
+	FILE *f = vv_data_open(datadir, vc->data_name, ".csv", err);
+	if (!f)
+		return err->code;
+	fprintf(f, "# %s: interior pressure time-averaged over the last %g of each run, mean of %d realisations;\n"
+		"# R = sqrt(N l0^2 / pi); p_in: Eq. (6); p_mech: mechanical (virial), the measure of record;\n"
+		"# settled = 0: the drop did not meet the equilibrium rule\n"
+		"R,inv_R,p_in,p_in_err,p_layer,t_eq,settled,vmax,parasitic_ratio,p_mech,p_mech_err\n",
+		vc->name, vc->avg_window, K);
+	for (int i = 0; i < nr; i++)
+		fprintf(f, "%.6g,%.6g,%.9g,%.4g,%.9g,%.4g,%d,%.4g,%.4g,%.9g,%.4g\n", R[i], invR[i], p6[i], e6[i],
+			pl[i], c->settle_until, (int)set[i], vm[i], par[i], pm[i], em[i]);
+	fclose(f);
+	char pin[256] = "";
+	for (int i = 0; i < nr; i++)
+		snprintf(pin + strlen(pin), sizeof pin - strlen(pin), "%s%.3f%s", i ? " " : "", pmR[i],
+			 set[i] ? "" : "*");
+	snprintf(b->summary, sizeof b->summary,
+		 "intercept %.3f +- %.3f, P_mech R = %s%s, settled %d/%d; Eq. (6): sigma %.4f, intercept %.3f",
+		 fsm ? NAN : fm.intercept, fsm ? NAN : fm.err_intercept, pin, nset < nr ? " (*: not settled)" : "",
+		 nset, nr, fs6 ? NAN : f6.slope, fs6 ? NAN : f6.intercept);
+	return MPF_OK;
+}
