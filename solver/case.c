@@ -80,6 +80,8 @@ static const struct key keys[] = {
 	  "settling drag rate c [1/s]: a force -c m u on every fluid particle while t < settle_until" },
 	{ "settle_until", K_DOUBLE, OFF(settle_until), 1, 0, 1e9, 0, NULL, 0,
 	  "end of the settling phase [s] (0: none); the drag vanishes at rest, so the equilibrium is the model's" },
+	{ "settle_lambda", K_DOUBLE, OFF(settle_lambda), 1, 0, 1e12, 0, NULL, 0,
+	  "bulk viscosity while t < settle_until (0: lambda): a lower one lets the particles rearrange sooner" },
 	{ "skin", K_DOUBLE, OFF(skin), 1, 0, 10, 0, NULL, 0,
 	  "Verlet skin of the neighbour list [l0]: rebuilt when a particle has moved skin / 2 (0: every step)" },
 	/* physics */

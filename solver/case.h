@@ -59,6 +59,7 @@ struct case_params {
 	int newton_max, hessian;
 	double skin;             /* Verlet skin of the neighbour list, units of l0 */
 	double settle_rate, settle_until;  /* settling drag rate [1/s] and its end time [s] */
+	double settle_lambda;              /* bulk viscosity while settling (0: lambda) */
 	double newton_tol, newton_eta;
 	/* bookkeeping: which keys were given */
 	unsigned char given[128];

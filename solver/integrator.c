@@ -45,7 +45,7 @@ static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_err
 		s->rhs[i] = s->rhs[n + i] = s->vec[i] = s->vec[n + i] = 0.0;
 	for (size_t k = 0; k < n; k++) {
 		int active = !s->c.strain_clip || P->eps[k] > 0.0;
-		s->lam[k] = s->c.lambda + (implicit_strain && active ? kappa * dt : 0.0);
+		s->lam[k] = s->lambda + (implicit_strain && active ? kappa * dt : 0.0);
 	}
 	double t2 = omp_get_wtime();
 

@@ -304,7 +304,7 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	ops_density(s);
 	for (size_t k = 0; k < n; k++) {
 		int active = !s->c.strain_clip || P->eps[k] > 0.0;
-		s->lam[k] = s->c.lambda + (active ? s->c.kappa * dt : 0.0);
+		s->lam[k] = s->lambda + (active ? s->c.kappa * dt : 0.0);
 	}
 	double ta = omp_get_wtime(), tforce = 0.0;
 	/* the recurrence of CR drifts to ~1e-10 of the residual (linsolve.c): fine for the
@@ -321,7 +321,7 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		J.precond = full_jacobi;
 	}
 	for (size_t k = 0; k < n; k++)
-		s->lam[k] = s->c.lambda;
+		s->lam[k] = s->lambda;
 	double t1 = omp_get_wtime();
 
 	/* Newton from u = u_n */
@@ -444,7 +444,7 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	ops_strain_pressure(s, P->p);
 	ops_divergence(s, P->u, P->v, P->div);
 	for (size_t k = 0; k < n; k++)
-		P->p[k] -= s->c.lambda * P->div[k];
+		P->p[k] -= s->lambda * P->div[k];
 	s->t += dt;
 	s->step++;
 	double t3 = omp_get_wtime();

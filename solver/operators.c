@@ -279,7 +279,7 @@ double ops_dissipation_rate(struct sim *s)
 	double sum = 0.0;
 	for (size_t k = 0; k < n; k++)
 		sum += P->div[k] * P->div[k];
-	sum *= s->k.V * s->c.lambda;
+	sum *= s->k.V * s->lambda;
 	if (s->drag > 0.0)  /* the settling drag's 2 D = c m |u|^2 */
 		for (size_t i = 0; i < P->nf; i++)
 			sum += s->drag * s->k.m * (P->u[i] * P->u[i] + P->v[i] * P->v[i]);

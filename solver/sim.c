@@ -93,6 +93,7 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 	if (!s->integ)
 		return mpf_fail(err, MPF_EINPUT, "key 'integrator': unknown integrator");
 	s->ls = c->linear_solver == LINSOLVE_CG ? &linsolve_cg : &linsolve_cr;
+	s->lambda = c->lambda;
 	/* the full-implicit step keeps one pair list through its Newton iterations and needs
 	   a skin for that (integrator_full.c); one skin for both of its lists */
 	s->skin = (c->integrator == INTEG_FULL_IMPLICIT ? fmax(c->skin, 0.5) : c->skin) * c->l0;
@@ -158,7 +159,9 @@ int sim_step(struct sim *s, struct mpf_error *err)
 	/* the settling phase of the static benchmarks: a drag that vanishes at rest, so
 	   the equilibrium it leads to is that of the undamped model (t within half a step
 	   of settle_until counts as reached, against round-off in t) */
-	s->drag = s->t < s->c.settle_until - 0.5 * s->c.dt ? s->c.settle_rate : 0.0;
+	int settling = s->t < s->c.settle_until - 0.5 * s->c.dt;
+	s->drag = settling ? s->c.settle_rate : 0.0;
+	s->lambda = settling && s->c.settle_lambda > 0.0 ? s->c.settle_lambda : s->c.lambda;
 	int st = s->integ->step(s, err);
 	if (st)
 		return st;

@@ -78,6 +78,7 @@ struct sim {
 	long step;
 	double skin;               /* Verlet skin of nl in use [m] (case key skin; full_implicit: >= 0.5 l0) */
 	double drag;               /* settling drag rate of this step [1/s]: settle_rate while t < settle_until */
+	double lambda;             /* bulk viscosity of this step: settle_lambda while settling, else lambda */
 	/* work */
 	double *fx, *fy;           /* explicit forces */
 	double *lam;               /* bulk-viscous coefficient per particle (lambda, + kappa dt) */
