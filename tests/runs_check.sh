@@ -100,6 +100,9 @@ rc=$?
 [ "$rc" -eq 0 ] && [ "$(calls "^pass ")" -eq 1 ] && ok "make again redoes the run (through the launcher)" \
 	|| no "the run was not redone: status $rc, $(tail -n 3 "$tmp/redo.log" | tr '\n' ' ')"
 grep -q '"status": "ok"' "$target" 2> /dev/null && ok "the redone run.json says ok" || no "no complete run.json"
+grep -q '^verify: 1 solver runs to do' "$tmp/redo.log" && grep -q '^verify: 1 of 1 runs done, 100% of the particle-steps, [0-9]* s spent, about 0 s left (tiny/s1)' "$tmp/redo.log" \
+	&& ok "progress: the pending runs, then a line per finished run" \
+	|| no "progress lines missing: $(grep '^verify:' "$tmp/redo.log" | tr '\n' ';')"
 last=$(tail -n 1 "$d/series.csv" 2> /dev/null | cut -d, -f1)
 [ "$last" = "0.005" ] && ok "the redone series.csv ends at t_end (t = $last)" || no "series.csv ends at t = '$last'"
 [ -s "$d/final.vtk" ] && ok "final.vtk is written" || no "no final.vtk"

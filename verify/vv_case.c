@@ -402,6 +402,11 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 		"# they do, so make re-runs only what changed. mpf's exit 3 (run failed, output kept)\n"
 		"# is the judge's to report. $(RUN), empty by default, is a launcher put before each\n"
 		"# run (make -j64 verify RUN='srun -n1'); it is not part of the stamp.\n", ncases ? cases[0].subset : "?");
+	/* progress (issue 8): vv-progress, an order-only prerequisite of every run, notes the
+	   pending runs before the first starts; each run prints a line when it ends */
+	fprintf(f, "VV_PLAN_FILE := $(lastword $(MAKEFILE_LIST))\nVV_PROGRESS ?= $(B)/progress-%s\n"
+		".PHONY: vv-progress\nvv-progress:\n\t@B=$(B) sh verify/progress.sh start $(VV_PLAN_FILE) "
+		"$(VV_PROGRESS)\n", ncases ? cases[0].subset : "x");
 	for (int c = 0; c < ncases; c++) {
 		int nr;
 		if ((st = vv_case_runs(&cases[c], root, runs, &nr, err)))
@@ -429,8 +434,12 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 		/* $(RUN) goes into the recipe only, after the environment: the stamps stay
 		   as they were, so a launcher (or its introduction) re-runs nothing */
 		const char *mpf = strstr(p[i].cmd, "$(B)/mpf");
-		fprintf(f, "\n# %.3g particle-steps\n%s: %s $(B)/mpf\n\t@rm -rf %s\n\t%.*s$(RUN) %s || [ $$? -eq 3 ]\n",
-			p[i].cost, p[i].target, p[i].stamp, dir, (int)(mpf - p[i].cmd), p[i].cmd, mpf);
+		/* vv-progress (order-only, Makefile) notes the pending runs first; each run
+		   then prints a progress line (verify/progress.sh) */
+		fprintf(f, "\n# %.3g particle-steps\n%s: %s $(B)/mpf | vv-progress\n\t@rm -rf %s\n"
+			"\t%.*s$(RUN) %s || [ $$? -eq 3 ]\n\t@sh verify/progress.sh done $(VV_PROGRESS) %.6g %.*s\n",
+			p[i].cost, p[i].target, p[i].stamp, dir, (int)(mpf - p[i].cmd), p[i].cmd, mpf, p[i].cost,
+			(int)(strlen(dir) - strlen(root) - 1), dir + strlen(root) + 1);
 	}
 done:
 	free(p);

@@ -1,0 +1,38 @@
+#!/bin/sh
+# Progress of make verify (issue 8): one line per finished solver run, with runs done
+# of those pending, the time spent and an estimate of the time left (by particle-steps,
+# which the plan gives per run).
+#   progress.sh start MK STATE   before the first run: the pending runs of the plan MK
+#                                (run.json missing or older than its stamp), their cost
+#   progress.sh done STATE COST NAME   after a run: append it, print the line
+set -e
+case "$1" in
+start)
+  mk=$2 state=$3
+  # the plan: "# <cost> particle-steps" then "<target>: <stamp> $(B)/mpf"
+  awk -v B="${B:-build}" '
+    /^# [0-9.e+]+ particle-steps$/ { cost = $2; next }
+    cost != "" && /^[^ \t#].*run\.json: / {
+      split($0, a, ": "); split(a[2], d, " "); print a[1], d[1], cost; cost = "" }' "$mk" |
+  while read -r target stamp cost; do
+    if [ ! -f "$target" ] || [ "$stamp" -nt "$target" ]; then echo "$cost"; fi
+  done | awk -v now="$(date +%s)" '{ n++; c += $1 } END { printf "start %d %d %.6g\n", now, n, c }' > "$state"
+  set -- $(cat "$state")
+  [ "$3" -gt 0 ] && echo "verify: $3 solver runs to do, $(awk "BEGIN { printf \"%.3g\", $4 }") particle-steps"
+  exit 0
+  ;;
+done)
+  state=$2 cost=$3 name=$4
+  [ -f "$state" ] || exit 0
+  echo "run $cost $name" >> "$state"
+  awk -v now="$(date +%s)" -v name="$name" '
+    $1 == "start" { t0 = $2; n = $3; total = $4 }
+    $1 == "run" { k++; done += $2 }
+    END {
+      spent = now - t0
+      left = done > 0 ? spent * (total - done) / done : 0
+      printf "verify: %d of %d runs done, %.0f%% of the particle-steps, %d s spent, about %d s left (%s)\n",
+             k, n, (total > 0 ? 100 * done / total : 100), spent, left, name }' "$state"
+  ;;
+*) echo "usage: progress.sh start MK STATE | done STATE COST NAME" >&2; exit 2 ;;
+esac
