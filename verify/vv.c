@@ -123,6 +123,16 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 	x = data_json_add_array(o, "failures");
 	for (int i = 0; i < g->nfail; i++)
 		data_json_add_str(x, NULL, g->failures[i]);
+	/* consistency (issue 8): max/min of gate.ini's [consistency] sigmas, enforced there */
+	o = data_json_add_object(gj, "consistency");
+	data_json_add_bool(o, "pass", g->consistency_pass);
+	data_json_add_bool(o, "enforced", g->consistency_enforced);
+	data_json_add_num(o, "ratio", g->consistency_ratio);
+	data_json_add_num(o, "limit", g->consistency_limit);
+	data_json_add_str(o, "benchmarks", vv_table_get(gate, "consistency", "benchmarks"));
+	x = data_json_add_array(o, "failures");
+	for (int i = 0; i < g->nconsist; i++)
+		data_json_add_str(x, NULL, g->consist[i]);
 	o = data_json_add_object(gj, "reproduction");
 	data_json_add_bool(o, "pass", g->reproduction_pass);
 	data_json_add_bool(o, "enforced", g->reproduction_enforced);
