@@ -188,7 +188,7 @@ fi
 if grep -q '^npts = [1-9]' "$D/capillary_pressure.gp" 2> /dev/null; then
 	plot fig4_pressure
 else
-	note fig4_pressure "results.json has no finite capillary_pressure p_in against radii"
+	note fig4_pressure "results.json has no finite capillary_pressure p_mech or p_in against radii"
 fi
 
 if [ -s "$D/menisci_surface.dat" ]; then

@@ -10,13 +10,16 @@
 
 #include "values.h"
 
-/* The paper's values (seed section 3: sigma from Eq. (12), Eq. (13), Eq. (14)) and the
-   reproduction band of the brief; results.json's own values win where it has them. */
-const char *const BENCH[3] = {"droplet_oscillation", "capillary_pressure", "capillary_rise"};
-const char *const BENCH_TITLE[3] = {"Droplet oscillation (Eq.~(12))", "Capillary pressure (Eq.~(13))",
-				    "Capillary rise (Eq.~(14))"};
-const double SIGMA_PAPER[3] = {0.044, 0.037, 0.041};
+/* The paper's values (seed section 3: sigma from Eq. (12), Eq. (13), Eq. (14); the film
+   is not in the paper) and the reproduction band of the brief (reference/paper.ini);
+   results.json's own values win where it has them. */
+const char *const BENCH[NBENCH] = {"droplet_oscillation", "capillary_pressure", "capillary_rise", "film"};
+const char *const BENCH_TITLE[NBENCH] = {"Droplet oscillation (Eq.~(12))", "Capillary pressure (Eq.~(13))",
+					 "Capillary rise (Eq.~(14))", "Flat film (surface stress)"};
+const double SIGMA_PAPER[NBENCH] = {0.044, 0.037, 0.041, NAN};
 const double BAND_LO = 0.033, BAND_HI = 0.048, RATIO_MAX = 1.25;
+/* seed section 3.3 (Fig. 8): h1 - h2, R1, R2 in m; section 3.1: the drop's R in m */
+const double RISE_PAPER_DH = 0.54, RISE_PAPER_R1 = 0.06, RISE_PAPER_R2 = 0.30, DROP_PAPER_R = 0.3;
 
 /* snprintf that truncates quietly: names and paths here are far shorter than the buffers */
 int sfmt(char *dst, size_t cap, const char *fmt, ...)
@@ -222,4 +225,39 @@ void gp_num(FILE *f, const char *name, double v)
 struct json_object *bench(const struct ctx *c, int b)
 {
 	return jpath(jkey(c->res, "benchmarks"), BENCH[b]);
+}
+
+/* Since issue 8 "sigma" is the mechanical fit and "sigma_eq6" the Eq. (6) one; an older
+   results.json had "sigma" for Eq. (6) and "sigma_mech" beside it. */
+void press_measures(const struct ctx *c, struct press_fit *mech, struct press_fit *eq6)
+{
+	struct json_object *p = bench(c, B_PRESS);
+	int now = jkey(p, "sigma_eq6") != NULL;
+	*mech = (struct press_fit){jnum(jkey(p, now ? "sigma" : "sigma_mech")),
+				   jnum(jkey(p, now ? "sigma_err" : "sigma_mech_err")),
+				   jnum(jkey(p, now ? "intercept" : "intercept_mech")),
+				   now ? jnum(jkey(p, "intercept_err")) : NAN};
+	*eq6 = (struct press_fit){jnum(jkey(p, now ? "sigma_eq6" : "sigma")),
+				  jnum(jkey(p, now ? "sigma_eq6_err" : "sigma_err")),
+				  jnum(jkey(p, now ? "intercept_eq6" : "intercept")),
+				  jnum(jkey(p, now ? "intercept_eq6_err" : "intercept_err"))};
+}
+
+double density(const struct ctx *c)
+{
+	const struct data_case *dc = c->have_case ? &c->casekv : c->have_table1 ? &c->table1 : NULL;
+	const char *m = dc ? data_case_get(dc, "mass") : NULL, *l = dc ? data_case_get(dc, "l0") : NULL;
+	double mass = m ? atof(m) : NAN, l0 = l ? atof(l) : NAN;
+	return l0 > 0 ? mass / (l0 * l0) : NAN;
+}
+
+int listed(const char *list, const char *name)
+{
+	if (!list)
+		return 1;
+	size_t n = strlen(name);
+	for (const char *p = list; (p = strstr(p, name)); p += n)
+		if ((p == list || p[-1] == ' ' || p[-1] == '\t') && (p[n] == 0 || p[n] == ' ' || p[n] == '\t'))
+			return 1;
+	return 0;
 }

@@ -104,30 +104,35 @@ void write_plot_data(struct ctx *c)
 	f = open_out(c->data, "capillary_pressure.dat");
 	int npts = 0;
 	if (f) {
-		double R[64], P[64], E[64], M[64];
+		double R[64], P[64], E[64], M[64], ME[64];
 		int n = jnums(jkey(p, "radii"), R, 64), np = jnums(jkey(p, "p_in"), P, 64);
 		int ne = jnums(jkey(p, "p_in_err"), E, 64), nm = jnums(jkey(p, "p_mech"), M, 64);
-		if (np < n)
-			n = np;
-		/* p_mech: the interior mechanical (virial) pressure, NaN when absent */
-		fputs("# 1/R [1/m]  P_in [N/m]  P_in error [N/m]  R [m]  P_mech [N/m]\n", f);
-		for (int i = 0; i < n; i++)
-			if (isfinite(R[i]) && R[i] > 0 && isfinite(P[i])) {
-				fprintf(f, "%.10g %.10g %.10g %.10g %.10g\n", 1 / R[i], P[i],
-					i < ne && isfinite(E[i]) ? E[i] : 0.0, R[i], i < nm ? M[i] : NAN);
+		int nme = jnums(jkey(p, "p_mech_err"), ME, 64);
+		/* p_in: Eq. (6); p_mech: the mechanical (virial) pressure of record; NaN when absent */
+		fputs("# 1/R [1/m]  P_in Eq. (6) [N/m]  its error [N/m]  R [m]  P_mech [N/m]  its error [N/m]\n", f);
+		for (int i = 0; i < n; i++) {
+			double pi = i < np ? P[i] : NAN, pmi = i < nm ? M[i] : NAN;
+			if (isfinite(R[i]) && R[i] > 0 && (isfinite(pi) || isfinite(pmi))) {
+				fprintf(f, "%.10g %.10g %.10g %.10g %.10g %.10g\n", 1 / R[i], pi,
+					i < ne && isfinite(E[i]) ? E[i] : 0.0, R[i], pmi,
+					i < nme && isfinite(ME[i]) ? ME[i] : 0.0);
 				npts++;
 			}
+		}
 		fclose(f);
 	}
 	f = open_out(c->data, "capillary_pressure.gp");
 	if (f) {
-		fputs("# written by report-values from results.json: the Young-Laplace fit\n", f);
+		struct press_fit m, e6;
+		press_measures(c, &m, &e6);
+		fputs("# written by report-values from results.json: the Young-Laplace fits of the\n"
+		      "# mechanical pressure (the measure of record) and of Eq. (6)\n", f);
 		fprintf(f, "npts = %d\n", npts);
-		gp_num(f, "sigma", jnum(jkey(p, "sigma")));
-		gp_num(f, "intercept", jnum(jkey(p, "intercept")));
-		gp_num(f, "sigma_mech", jnum(jkey(p, "sigma_mech")));
-		gp_num(f, "intercept_mech", jnum(jkey(p, "intercept_mech")));
-		fprintf(f, "sigma_paper = %.6g\n", SIGMA_PAPER[1]);
+		gp_num(f, "sigma_mech", m.sigma);
+		gp_num(f, "intercept_mech", m.intercept);
+		gp_num(f, "sigma_eq6", e6.sigma);
+		gp_num(f, "intercept_eq6", e6.intercept);
+		fprintf(f, "sigma_paper = %.6g\n", SIGMA_PAPER[B_PRESS]);
 		fclose(f);
 	}
 	/* Fig. 8: circle centres and radii from results.json where it has them, else the

@@ -9,14 +9,17 @@
 /* Sentences about the figures, driven by the data. */
 void write_sentences(FILE *f, struct ctx *c)
 {
-	struct json_object *d = bench(c, 0), *p = bench(c, 1), *r = bench(c, 2);
-	double R = jnum_any(d, (const char *const[]){"R", "radius_equivalent", NULL});
-	double Ru = isfinite(R) ? R : 0.3;
+	struct json_object *d = bench(c, B_DROP), *r = bench(c, B_RISE);
+	double R = jnum_any(d, (const char *const[]){"radius_equivalent", "R", NULL});
+	double Ru = isfinite(R) ? R : DROP_PAPER_R, rho = density(c);
 	double T = jnum(jkey(d, "period"));
-	double taup = 2 * PI * sqrt(Ru * Ru * Ru / (6 * SIGMA_PAPER[0]));
+	/* Eq. (12), mode 2 in 2D, undamped; rho0 = 1 (Table 1) when no case says */
+	double taup = 2 * PI * sqrt((isfinite(rho) ? rho : 1.0) * Ru * Ru * Ru / (6 * SIGMA_PAPER[0]));
 	macro_begin(f, "DropletSentence");
 	fputs("Our fitted period is $\\tau = $ ", f);
 	tex_num(f, T, 4);
+	fputs(" $\\pm$ ", f);
+	tex_num(f, jnum(jkey(d, "period_err")), 2);
 	fputs("~s (damping rate $\\gamma = $ ", f);
 	tex_num(f, jnum(jkey(d, "gamma")), 3);
 	fputs("~1/s, fit over $t \\in [$", f);
@@ -32,19 +35,28 @@ void write_sentences(FILE *f, struct ctx *c)
 	fputs(".", f);
 	macro_end(f);
 
+	struct press_fit m, e6;
+	press_measures(c, &m, &e6);
 	macro_begin(f, "PressureSentence");
-	fputs("Our Young--Laplace fit gives $\\sigma = $ ", f);
-	tex_num(f, c->sigma[1], 3);
+	fputs("The mechanical (virial) pressure, the measure of record, gives $\\sigma = $ ", f);
+	tex_num(f, m.sigma, 3);
 	fputs(" $\\pm$ ", f);
-	tex_num(f, c->sigma_err[1], 2);
+	tex_num(f, m.sigma_err, 2);
 	fputs("~N/m with intercept ", f);
-	tex_num(f, jnum(jkey(p, "intercept")), 3);
+	tex_num(f, m.intercept, 3);
 	fputs(" $\\pm$ ", f);
-	tex_num(f, jnum(jkey(p, "intercept_err")), 2);
-	fprintf(f, "~N/m; the paper's line $\\sigma = %g$ passes through the origin", SIGMA_PAPER[1]);
-	if (isfinite(c->sigma[1]))
-		fprintf(f, " (our slope is %.2f times the paper's)", c->sigma[1] / SIGMA_PAPER[1]);
-	fputs(".", f);
+	tex_num(f, m.intercept_err, 2);
+	fputs("~N/m; the paper's Eq.~(6) pressure beside it gives $\\sigma = $ ", f);
+	tex_num(f, e6.sigma, 3);
+	fputs(" $\\pm$ ", f);
+	tex_num(f, e6.sigma_err, 2);
+	fputs("~N/m with intercept ", f);
+	tex_num(f, e6.intercept, 3);
+	fprintf(f, "~N/m; the paper's line $\\sigma = %g$ passes through the origin", SIGMA_PAPER[B_PRESS]);
+	if (isfinite(m.sigma))
+		fprintf(f, " (our mechanical slope is %.2f times the paper's)", m.sigma / SIGMA_PAPER[B_PRESS]);
+	fputs(". Eq.~(6) reads high: in the relaxed drop's disordered bulk the many-body force does not vanish "
+	      "and Eq.~(6) omits the tension it carries (reproduction study).", f);
 	macro_end(f);
 
 	macro_begin(f, "RiseSentence");

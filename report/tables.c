@@ -6,27 +6,37 @@
 
 #include "values.h"
 
+/* One row of page one's sigma table: sigma +- its standard error, the spread and the
+   number of realisations, the scatter against the within-run errors, the paper's value
+   and the band ("--" where the paper has no value: the film). */
 void sigma_row(FILE *f, const struct ctx *c, int b)
 {
 	fprintf(f, "%s & ", BENCH_TITLE[b]);
 	tex_num(f, c->sigma[b], 4);
-	fputs(" & ", f);
-	if (isfinite(c->sigma_err[b]))
+	if (isfinite(c->sigma[b])) {  /* a missing error shows as "+- n/a" */
+		fputs(" $\\pm$ ", f);
 		tex_num(f, c->sigma_err[b], 2);
-	else
-		fputs("n/a", f);
+	}
 	fputs(" & ", f);
 	tex_num(f, c->sigma_spread[b], 2);
+	if (c->nreal[b] >= 0)
+		fprintf(f, " (%d)", c->nreal[b]);
 	fputs(" & ", f);
-	tex_num(f, c->paper[b], 3);
+	tex_num(f, c->scatter[b], 2);
 	fputs(" & ", f);
 	double s = c->sigma[b];
-	if (!isfinite(s))
-		fputs("\\textcolor{red}{n/a}", f);
-	else if (s >= BAND_LO && s <= BAND_HI)
-		fputs("\\textcolor{okgreen}{yes}", f);
-	else
-		fputs("\\textcolor{red}{no}", f);
+	if (!isfinite(c->paper[b]))
+		fputs("-- & --", f);
+	else {
+		tex_num(f, c->paper[b], 3);
+		fputs(" & ", f);
+		if (!isfinite(s))
+			fputs("\\textcolor{red}{n/a}", f);
+		else if (s >= BAND_LO && s <= BAND_HI)
+			fputs("\\textcolor{okgreen}{yes}", f);
+		else
+			fputs("\\textcolor{red}{no}", f);
+	}
 	fputs(" \\\\\n", f);
 }
 
@@ -58,7 +68,8 @@ static const char *check_doc(const char *name, struct json_object *c)
 		{"status", "every run finished"},
 		{"runs", "every run finished"},
 		{"band", "sigma inside the reproduction band"},
-		{"ratio", "agreement of the three sigma estimates (max / min)"},
+		{"error_bars", "the realisations scatter as their within-run errors say: pooled sqrt(chi2 / dof) within a factor of the limit either way"},
+		{"ratio", "agreement of the sigma estimates (max / min)"},
 		{"intercept", "the Young-Laplace intercept is zero within its error"},
 		{"period", "oscillation period measured and finite"},
 		{"equilibrium", "an equilibrium was reached for the time averages"},
@@ -370,7 +381,7 @@ void write_bench_details(FILE *f, const struct ctx *c)
 {
 	macro_begin(f, "BenchDetails");
 	int any = 0;
-	for (int b = 0; b < 3; b++) {
+	for (int b = 0; b < NBENCH; b++) {
 		struct json_object *o = bench(c, b);
 		fputs("\\multicolumn{2}{@{}l}{\\textbf{", f);
 		tex_text(f, BENCH[b]);
@@ -392,7 +403,7 @@ void write_bench_details(FILE *f, const struct ctx *c)
 	fprintf(f, "\\newcommand\\HaveBenchDetails{%d}\n", any);
 	macro_begin(f, "Caveats");
 	int nc = 0;
-	for (int b = 0; b < 3; b++) {
+	for (int b = 0; b < NBENCH; b++) {
 		const char *cv = jstr(jkey(bench(c, b), "caveat"));
 		if (!cv)
 			continue;

@@ -173,32 +173,29 @@ void macro_num(FILE *f, const char *name, double v, int digits)
 }
 
 /* "pass", "fail" or "unknown", for \ifstate tests in report.tex */
-static const char *state(int b)
+const char *state(int b)
 {
 	return b > 0 ? "pass" : b == 0 ? "fail" : "unknown";
 }
 
+/* what results.json says of a gate's enforcement */
+static const char *enforced(int b)
+{
+	return b > 0 ? "enforced" : b == 0 ? "not enforced" : "enforcement not stated";
+}
+
+/* A list as one small inline paragraph "a; b; c.", so that page one keeps it */
 static void write_list(FILE *f, const char *name, struct json_object *a, const char *empty)
 {
 	macro_begin(f, name);
 	size_t n = a && json_object_is_type(a, json_type_array) ? json_object_array_length(a) : 0;
-	if (n > 6) {  /* a long list as one small paragraph, so that page one keeps it */
-		fprintf(f, "(%zu) {\\small ", n);
-		for (size_t i = 0; i < n; i++) {
-			fputs(i ? "; " : "", f);
-			tex_json(f, json_object_array_get_idx(a, i));
-		}
-		fputs(".}", f);
-	} else if (n) {
-		fputs("\\begin{itemize}\\setlength\\itemsep{0pt}\n", f);
-		for (size_t i = 0; i < n; i++) {
-			fputs("\\item ", f);
-			tex_json(f, json_object_array_get_idx(a, i));
-			fputc('\n', f);
-		}
-		fputs("\\end{itemize}", f);
-	} else
-		fputs(empty, f);
+	if (n > 6)
+		fprintf(f, "(%zu) ", n);
+	for (size_t i = 0; i < n; i++) {
+		fputs(i ? "; " : "", f);
+		tex_json(f, json_object_array_get_idx(a, i));
+	}
+	fputs(n ? "." : empty, f);
 	macro_end(f);
 }
 
@@ -243,33 +240,41 @@ void write_values(struct ctx *c)
 	macro_text(f, "GateState", state(gpass));
 	write_list(f, "GateFailures", jkey(rg, "failures"), gpass == 1 ? "none." : "none listed.");
 
-	/* the three sigmas and their agreement */
+	/* the four sigmas; the reproduction's agreement over the benchmarks it lists */
+	const char *rlist = jstr(jkey(rp, "benchmarks"));
 	double smin = INFINITY, smax = -INFINITY;
-	int nsig = 0;
-	for (int b = 0; b < 3; b++) {
+	int nsig = 0, nrep = 0, inband = 1;
+	for (int b = 0; b < NBENCH; b++) {
 		struct json_object *o = bench(c, b);
 		c->sigma[b] = jnum(jkey(o, "sigma"));
 		c->sigma_err[b] = jnum(jkey(o, "sigma_err"));
 		c->sigma_spread[b] = jnum(jkey(o, "sigma_spread"));
+		struct json_object *k = jkey(o, "sigma_realisations");
+		c->nreal[b] = k && json_object_is_type(k, json_type_array) ? (int)json_object_array_length(k) : -1;
+		double chi2 = jnum(jkey(o, "scatter_chi2")), dof = jnum(jkey(o, "scatter_dof"));
+		c->scatter[b] = dof > 0 && chi2 >= 0 ? sqrt(chi2 / dof) : NAN;
 		double pp = jnum_any(o, (const char *const[]){"paper_sigma", "sigma_paper", "paper", "reference", NULL});
 		c->paper[b] = isfinite(pp) ? pp : SIGMA_PAPER[b];
+		/* without a list in results.json: the benchmarks with a paper value */
+		if (rlist ? !listed(rlist, BENCH[b]) : !isfinite(c->paper[b]))
+			continue;
+		nrep++;
 		if (isfinite(c->sigma[b])) {
 			smin = fmin(smin, c->sigma[b]);
 			smax = fmax(smax, c->sigma[b]);
 			nsig++;
 		}
+		inband &= isfinite(c->sigma[b]) && c->sigma[b] >= BAND_LO && c->sigma[b] <= BAND_HI;
 	}
 	macro_begin(f, "SigmaRows");
-	for (int b = 0; b < 3; b++)
+	for (int b = 0; b < NBENCH; b++)
 		sigma_row(f, c, b);
 	macro_end(f);
-	double ratio = nsig == 3 && smin > 0 ? smax / smin : NAN;
+	double ratio = nsig == nrep && nsig > 1 && smin > 0 ? smax / smin : NAN;
+	fprintf(f, "\\newcommand\\NRepro{%d}\n", nrep);
 	macro_num(f, "SigmaRatio", ratio, 3);
 	macro_text(f, "SigmaRatioState", state(isfinite(ratio) ? ratio <= RATIO_MAX : -1));
-	int inband = nsig == 3;
-	for (int b = 0; b < 3; b++)
-		inband &= isfinite(c->sigma[b]) && c->sigma[b] >= BAND_LO && c->sigma[b] <= BAND_HI;
-	macro_text(f, "BandState", state(nsig == 3 ? inband : -1));
+	macro_text(f, "BandState", state(nsig == nrep && nrep ? inband : -1));
 	double lo = NAN, hi = NAN;
 	double band[2];
 	if (jnums(jkey(rp, "band"), band, 2) == 2)
@@ -278,6 +283,8 @@ void write_values(struct ctx *c)
 	macro_num(f, "BandHi", isfinite(hi) ? hi : BAND_HI, 3);
 	double rm = jnum_any(rp, (const char *const[]){"max_over_min_limit", "max_ratio", "ratio_max", NULL});
 	macro_num(f, "RatioMax", isfinite(rm) ? rm : RATIO_MAX, 3);
+	macro_text(f, "GateEnforced", enforced(jbool(jkey(rg, "enforced"))));
+	macro_text(f, "ReproEnforced", enforced(jbool(jkey(rp, "enforced"))));
 
 	write_table1(f, c);
 	write_checks(f, c);
@@ -285,5 +292,6 @@ void write_values(struct ctx *c)
 	write_variants(f, c);
 	write_bench_details(f, c);
 	write_sentences(f, c);
+	write_compare(f, c);
 	fclose(f);
 }

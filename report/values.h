@@ -14,11 +14,17 @@
 #define PI 3.14159265358979323846
 #define PATHLEN 1024
 
-/* The paper's values (seed section 3) and the reproduction band of the brief. */
-extern const char *const BENCH[3];
-extern const char *const BENCH_TITLE[3];
-extern const double SIGMA_PAPER[3];
+/* The benchmarks of results.json (the case files verify/<name>.ini): the paper's three
+   and the flat film (issue 8), which has no paper value. */
+#define NBENCH 4
+enum { B_DROP, B_PRESS, B_RISE, B_FILM };
+/* The paper's values (seed section 3; NaN for the film) and the reproduction band of
+   the brief; the paper's capillary-rise lengths (section 3.3, Fig. 8). */
+extern const char *const BENCH[NBENCH];
+extern const char *const BENCH_TITLE[NBENCH];
+extern const double SIGMA_PAPER[NBENCH];
 extern const double BAND_LO, BAND_HI, RATIO_MAX;
+extern const double RISE_PAPER_DH, RISE_PAPER_R1, RISE_PAPER_R2, DROP_PAPER_R;
 
 /* What the tool reads and what it found. */
 struct ctx {
@@ -28,7 +34,9 @@ struct ctx {
 	char dir_drop[PATHLEN], dir_press[PATHLEN], dir_rise[PATHLEN];
 	struct data_case table1, casekv;
 	int have_table1, have_case;
-	double sigma[3], sigma_err[3], sigma_spread[3], paper[3];
+	double sigma[NBENCH], sigma_err[NBENCH], sigma_spread[NBENCH], paper[NBENCH];
+	int nreal[NBENCH];                         /* realisations behind each sigma */
+	double scatter[NBENCH];                    /* sqrt(scatter_chi2 / scatter_dof) */
 	char fit_source[128], circle_source[128];  /* where the fitted curves came from */
 };
 
@@ -53,6 +61,16 @@ int load_case(const char *path, struct data_case *dc);
 void sh_quote(FILE *f, const char *s);
 void gp_num(FILE *f, const char *name, double v);
 struct json_object *bench(const struct ctx *c, int b);
+/* The capillary pressure's two measures: the mechanical (virial) pressure of record and
+   the paper's Eq. (6), whichever keys results.json uses for them. */
+struct press_fit {
+	double sigma, sigma_err, intercept, intercept_err;
+};
+void press_measures(const struct ctx *c, struct press_fit *mech, struct press_fit *eq6);
+/* rho0 = m / l0^2 of the case as run (else table1.ini), NaN if neither says */
+double density(const struct ctx *c);
+/* name is a word of the blank-separated list (NULL list: every name is) */
+int listed(const char *list, const char *name);
 
 /* --- LaTeX text, numbers, macros and values.tex (tex.c) --- */
 void tex_text(FILE *f, const char *s);
@@ -64,6 +82,8 @@ void macro_end(FILE *f);
 void macro_text(FILE *f, const char *name, const char *s);
 void macro_num(FILE *f, const char *name, double v, int digits);
 void write_values(struct ctx *c);
+/* "pass", "fail" or "unknown" (1, 0, -1), the states report.tex's \Verdict tests */
+const char *state(int b);
 
 /* --- selecting runs and data (select.c) --- */
 void pick_run(const char *out, const char *cas, int want_largest, char *dir, size_t cap);
@@ -82,5 +102,8 @@ void write_table1(FILE *f, const struct ctx *c);
 
 /* --- sentences (sentences.c) --- */
 void write_sentences(FILE *f, struct ctx *c);
+
+/* --- page one: against the paper, the consistency gate, the error bars (compare.c) --- */
+void write_compare(FILE *f, struct ctx *c);
 
 #endif

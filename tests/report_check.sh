@@ -7,7 +7,11 @@
 #     the figures are made and are the same bytes when made twice; so is the PDF
 #   - a passing gate: page one says REPRODUCED and PASS; an optional study.tex is included
 #   - no results.json, and a malformed one: the report still builds and says so
-# Prints "ok - ..." / "not ok - ..." per check; exits 1 if any failed. About 15 s.
+#   - the four benchmarks of issue 8 (the film, the mechanical capillary measure beside
+#     Eq. (6), honest error bars, the consistency gate) passing and failing: page one
+#     gives the consistency verdict, the four sigmas with their standard errors, and
+#     per benchmark what matches the paper; missing keys print as n/a
+# Prints "ok - ..." / "not ok - ..." per check; exits 1 if any failed. About 30 s.
 # KEEP=1 keeps the folder; REPORT_CHECK_DIR=DIR uses (and keeps) a fixed one.
 if [ $# -ne 1 ]; then
 	echo "usage: $0 BUILD_DIR" >&2
@@ -150,6 +154,56 @@ results() { # results PASS(true|false) VERDICT
 EOF
 }
 
+# results4 CONSISTENT(true|false) FILM_SIGMA RATIO: results.json as vv judge writes it
+# since issue 8 (four benchmarks, the gate's consistency part). The failing one also
+# drops keys (period_err, sigma_half_gaps, surface_energy, intercept_eq6_err) and
+# nulls others, which must print as n/a.
+results4() {
+	if [ "$1" = true ]; then
+		pe='"period_err": 0.0041,' hg='"sigma_half_gaps": 0.0412,' fe='"surface_energy": 0.0781,'
+		ie='"intercept_eq6_err": 0.02,' fail='[]'
+	else
+		pe='"period_err": null,' hg='' fe='' ie='' fail='["film: a synthetic failure"]'
+	fi
+	cat << EOF
+{
+  "subset": "ci",
+  "benchmarks": {
+    "droplet_oscillation": {"method": "oscillation", "sigma": 0.1138, "sigma_err": 0.0071, "sigma_spread": 0.0123,
+      "sigma_realisations": [0.1012, 0.1150, 0.1252], "scatter_chi2": 2.1, "scatter_dof": 2, "paper_sigma": 0.044,
+      "radius_equivalent": 0.3, "fit_t0": 1, "fit_t1": 5, "period": 1.252, $pe "gamma": 0.051},
+    "capillary_pressure": {"method": "laplace", "sigma": 0.0970, "sigma_err": 0.0040, "sigma_spread": 0.0052,
+      "sigma_realisations": [0.092, 0.097, 0.102], "scatter_chi2": 9.5, "scatter_dof": 10, "paper_sigma": 0.037,
+      "intercept": 0.012, "intercept_err": 0.010, "sigma_eq6": 0.1730, "sigma_eq6_err": 0.0060,
+      "intercept_eq6": 0.214, $ie "sigma_mech": 0.0970, "sigma_mech_err": 0.0040, "intercept_mech": 0.012,
+      "radii": [0.1, 0.2, 0.3, 0.4, 0.5], "p_in": [1.944, 1.079, 0.791, 0.6465, 0.56],
+      "p_in_err": [0.03, 0.02, 0.02, 0.01, 0.01], "p_mech": [0.982, 0.497, 0.3353, 0.2545, 0.206],
+      "p_mech_err": [0.02, 0.01, 0.01, 0.01, 0.01]},
+    "capillary_rise": {"method": "menisci", "sigma": 0.1110, "sigma_err": 0.0062, "sigma_spread": 0.0107,
+      "sigma_realisations": [0.100, 0.112, 0.121], "scatter_chi2": 1.4, "scatter_dof": 2, "paper_sigma": 0.041,
+      "paper_h1_minus_h2": 0.54, "paper_r1": 0.06, "paper_r2": 0.3, "h1_minus_h2": 0.549,
+      "h1_minus_h2_spread": 0.004, "r1": 0.0183, "r2": 0.0951, $hg "caveat": "a synthetic caveat"},
+    "film": {"method": "film", "sigma": $2, "sigma_err": 0.0021, "sigma_spread": 0.0036,
+      "sigma_realisations": [0.103, 0.105, 0.110], "scatter_chi2": 3.0, "scatter_dof": 2, $fe "length_x": 1.0}
+  },
+  "checks": {
+    "all.error_bars": {"pass": true, "value": 1.0, "comparison": "value <= limit", "limit": 1.5,
+      "reason": "pooled over 16 degrees of freedom"},
+    "capillary_pressure.equilibrium": {"pass": true, "value": 0, "comparison": "value <= limit", "limit": 0,
+      "reason": "radii that drifted: 0 of 5"}
+  },
+  "gate": {"regression": {"pass": true, "enforced": true, "failures": []},
+           "consistency": {"pass": $1, "enforced": true, "ratio": $3, "limit": 1.25,
+             "benchmarks": "droplet_oscillation capillary_pressure capillary_rise film", "failures": $fail},
+           "reproduction": {"pass": false, "enforced": false, "verdict": "NOT REPRODUCED", "band": [0.033, 0.048],
+             "max_over_min_limit": 1.25, "benchmarks": "droplet_oscillation capillary_pressure capillary_rise",
+             "reasons": ["droplet_oscillation sigma 0.1138 outside [0.033, 0.048]"]}},
+  "runs": {"droplet_oscillation/s1": {"wall_s": 1.5, "particles": 81, "steps": 500, "status": "ok"}},
+  "provenance": {"commit": "def5678", "compiler": "gcc 12.2.0", "date": "2026-01-02T00:00:00Z", "cores": 2}
+}
+EOF
+}
+
 build() { # build OUT: figures and report, as make report does; the output in OUT.log
 	{
 		sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"
@@ -258,8 +312,57 @@ build "$E"
 rc=$?
 check "an empty output folder: the report still builds" test "$rc" -eq 0 -a -s "$E/report.pdf"
 
+# --- 4. the four benchmarks of issue 8: consistent, then not ------------------------
+C=$tmp/consistent
+make_out "$C"
+results4 true 0.1050 1.173 > "$C/results.json"
+build "$C"
+rc=$?
+check "four benchmarks: figures and report build" test "$rc" -eq 0 -a -s "$C/report.pdf"
+p=$(page1 "$C")
+check "page one gives the consistency verdict, enforced, with its ratio and limit" has "$p" \
+	"Consistency gate: PASS" "(enforced) max/min of the sigmas of droplet_oscillation, capillary_pressure, capillary_rise, film is 1.17" "at most 1.25"
+check "page one keeps the regression and reproduction verdicts" has "$p" "Regression gate: PASS" "Reproduction: NOT REPRODUCED"
+check "page one gives the four sigmas with their standard errors" has "$p" \
+	"0.1138 ± 0.0071" "0.097 ± 0.004" "0.111 ± 0.0062" "0.105 ± 0.0021" "Flat film"
+check "the sigma column says standard error (realisations and time correlation)" has "$p" \
+	"standard error (realisations" "and time correlation)"
+check "page one no longer calls it a fit error" lacks "$p" "fit error"
+check "the film has no paper value (--)" has "$p" "Flat film (surface stress) 0.105 ± 0.0021 0.0036 (3) 1.2 – –"
+check "oscillation: the period and the period the paper's sigma implies" has "$p" \
+	"period 1.252 ± 0.0041 s" "= 2.01 s" "does not match"
+check "capillary pressure: mechanical of record, Eq. (6) beside it, why Eq. (6) reads high" has "$p" \
+	"measure of record, gives σ = 0.097 ± 0.004 N/m with intercept 0.012 ± 0.01" \
+	"gives σ = 0.173 ± 0.006 N/m with intercept 0.214 ± 0.02" "Eq. (6) reads 1.78 times" "omits the tension"
+check "rise: h1 - h2 against the paper's, half-gap and fitted-radii sigmas" has "$p" \
+	"h1 − h2 = 0.549 m" "against the paper’s 0.54 m (+2 %: matches within 10 %)" "= 0.0412 N/m" \
+	"R1 = 0.0183, R2 = 0.0951 m give σ = 0.111 ± 0.0062"
+check "film: surface stress against surface energy" has "$p" "= 0.0781 N/m" "stress / energy 1.34"
+check "page one gives the pooled error-bar check" has "$p" "scatter 1 times what their errors say over 16 degrees"
+all=$(pdftotext -layout "$C/report.pdf" - 2> /dev/null | tr -s ' \n' ' ')
+check "the error-bar section says how each bar is computed" has "$all" "How the error bars are computed" \
+	"Flyvbjerg and Petersen" "statistical inefficiency" "Birge ratio" "all.error_bars"
+check "the pressure figure says the mechanical pressure is the measure of record" has "$all" \
+	"The mechanical (virial) pressure is the measure of record; the paper’s Eq. (6) pressure is shown beside it"
+check "the pressure figure is made from p_mech and p_in" test -s "$C/figures/fig4_pressure.pdf"
+check "the figure data carry both fits" grep -q '^sigma_eq6 = 0.173' "$C/figures/data/capillary_pressure.gp"
+check "the details list the film" has "$all" "surface_energy"
+check "no nan or inf reaches values.tex" sh -c "! grep -qiwE 'nan|inf' '$C/report/values.tex'"
+
+X=$tmp/inconsistent
+mkdir -p "$X"
+results4 false 0.1600 1.649 > "$X/results.json"
+report_only "$X"
+rc=$?
+check "inconsistent, keys missing: the report still builds" test "$rc" -eq 0 -a -s "$X/report.pdf"
+p=$(page1 "$X")
+check "page one says the consistency gate FAILed, with its ratio and reason" has "$p" \
+	"Consistency gate: FAIL" "film is 1.65 against at most 1.25" "film: a synthetic failure"
+check "missing keys print as n/a" has "$p" "period 1.252 s" "σhalf gaps = n/a" "surface energy (Es + EP )/(2Lx ) = n/a"
+check "inconsistent: no nan or inf reaches values.tex" sh -c "! grep -qiwE 'nan|inf' '$X/report/values.tex'"
+
 if [ "$failed" -ne 0 ]; then
-	for l in "$A.log" "$P.log" "$M.log" "$E.log"; do
+	for l in "$A.log" "$P.log" "$M.log" "$E.log" "$C.log" "$X.log"; do
 		[ -f "$l" ] && sed "s|^|# $(basename "$l"): |" "$l" | tail -n 15
 	done
 	exit 1

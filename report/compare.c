@@ -1,0 +1,236 @@
+/* report-values, page one: the consistency gate (issue 8), what each benchmark matches
+   of the paper and what it does not, and the numbers of the error-bar paragraph. Every
+   number is results.json's; a missing one prints as n/a. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "values.h"
+
+/* "Matches the paper" for a quantity the paper gives without an error: within the 10 %
+   by which reference/paper.ini widens the paper's sigmas into the reproduction band. */
+static const double MATCH_REL = 0.10;
+
+/* " (+12 % from the paper: matches within 10 %)" style verdict of ours against ref */
+static void against(FILE *f, double ours, double ref)
+{
+	if (!isfinite(ours) || !isfinite(ref) || ref == 0) {
+		fputs(" (n/a)", f);
+		return;
+	}
+	double d = ours / ref - 1;
+	fprintf(f, " (%+.0f\\,\\%%: %s)", 100 * d,
+		fabs(d) <= MATCH_REL ? "\\textcolor{okgreen}{matches within 10\\,\\%}" : "\\textcolor{red}{does not match}");
+}
+
+static void pm(FILE *f, double v, double e, int digits)
+{
+	tex_num(f, v, digits);
+	if (isfinite(v) && isfinite(e)) {
+		fputs(" $\\pm$ ", f);
+		tex_num(f, e, 2);
+	}
+}
+
+/* "inside" / "outside" the reproduction band, or nothing when sigma is missing */
+static void band(FILE *f, double s)
+{
+	if (isfinite(s))
+		fprintf(f, ", %s the band", s >= BAND_LO && s <= BAND_HI ? "inside" : "outside");
+}
+
+static void drop_item(FILE *f, const struct ctx *c)
+{
+	struct json_object *d = bench(c, B_DROP);
+	double R = jnum_any(d, (const char *const[]){"radius_equivalent", "R", NULL});
+	const char *rsrc = "ours";
+	if (!isfinite(R)) {
+		R = DROP_PAPER_R;
+		rsrc = "the paper's";
+	}
+	double rho = density(c), sp = c->paper[B_DROP];
+	/* Eq. (12), mode 2 in 2D, undamped: omega0^2 = 6 sigma / (rho R^3) */
+	double T = rho > 0 && sp > 0 ? 2 * PI * sqrt(rho * R * R * R / (6 * sp)) : NAN;
+	double P = jnum(jkey(d, "period"));
+	fputs("\\item \\textbf{Droplet oscillation:} period ", f);
+	pm(f, P, jnum(jkey(d, "period_err")), 4);
+	fputs("~s (damping rate ", f);
+	tex_num(f, jnum(jkey(d, "gamma")), 3);
+	fputs("~1/s); the paper's $\\sigma = ", f);
+	fprintf(f, "%g$ implies by Eq.~(12) a period $2\\pi\\sqrt{\\rho R^3 / (6 \\cdot %g)} = $ ", sp, sp);
+	tex_num(f, T, 3);
+	fputs("~s for $\\rho = $ ", f);
+	tex_num(f, rho, 3);
+	fputs("~kg/m$^2$ and $R = $ ", f);
+	tex_num(f, R, 3);
+	fprintf(f, "~m (%s)", rsrc);
+	against(f, P, T);
+	fputs("; our $\\sigma = $ ", f);
+	pm(f, c->sigma[B_DROP], c->sigma_err[B_DROP], 4);
+	fputs("~N/m", f);
+	band(f, c->sigma[B_DROP]);
+	fputs(".\n", f);
+}
+
+static void press_item(FILE *f, const struct ctx *c)
+{
+	struct press_fit m, e;
+	press_measures(c, &m, &e);
+	fputs("\\item \\textbf{Capillary pressure:} the mechanical (virial) interior pressure, the measure of "
+	      "record, gives $\\sigma = $ ", f);
+	pm(f, m.sigma, m.sigma_err, 4);
+	fputs("~N/m with intercept ", f);
+	pm(f, m.intercept, m.intercept_err, 3);
+	fputs("~N/m", f);
+	band(f, m.sigma);
+	fputs("; the paper's Eq.~(6) pressure, shown beside it, gives $\\sigma = $ ", f);
+	pm(f, e.sigma, e.sigma_err, 4);
+	fputs("~N/m with intercept ", f);
+	pm(f, e.intercept, e.intercept_err, 3);
+	fprintf(f, "~N/m; the paper has $\\sigma = %g$~N/m through the origin. ", c->paper[B_PRESS]);
+	if (isfinite(m.sigma) && isfinite(e.sigma) && m.sigma > 0)
+		fprintf(f, "Eq.~(6) reads %.2f times the mechanical slope: ", e.sigma / m.sigma);
+	else
+		fputs("Why Eq.~(6) reads high: ", f);
+	fputs("in the disordered bulk of a relaxed drop the many-body force does not vanish, and Eq.~(6) omits "
+	      "the tension it carries (reproduction study).\n", f);
+}
+
+static void rise_item(FILE *f, const struct ctx *c)
+{
+	struct json_object *r = bench(c, B_RISE);
+	double dh = jnum(jkey(r, "h1_minus_h2")), pdh = jnum(jkey(r, "paper_h1_minus_h2"));
+	double pr1 = jnum(jkey(r, "paper_r1")), pr2 = jnum(jkey(r, "paper_r2"));
+	pdh = isfinite(pdh) ? pdh : RISE_PAPER_DH;
+	pr1 = isfinite(pr1) ? pr1 : RISE_PAPER_R1;
+	pr2 = isfinite(pr2) ? pr2 : RISE_PAPER_R2;
+	double shg = jnum(jkey(r, "sigma_half_gaps"));
+	fputs("\\item \\textbf{Capillary rise:} $h_1 - h_2 = $ ", f);
+	tex_num(f, dh, 3);
+	fputs("~m (spread ", f);
+	tex_num(f, jnum(jkey(r, "h1_minus_h2_spread")), 2);
+	fprintf(f, ") against the paper's %g~m", pdh);
+	against(f, dh, pdh);
+	fputs("; with the half-gap radii of complete wetting Eq.~(14) gives $\\sigma_\\mathrm{half\\,gaps} = $ ", f);
+	tex_num(f, shg, 3);
+	fprintf(f, "~N/m (the paper's $\\sigma = %g$ rests on $R_1 = %g$, $R_2 = %g$~m)", c->paper[B_RISE], pr1, pr2);
+	against(f, shg, c->paper[B_RISE]);
+	fputs("; the fitted radii $R_1 = $ ", f);
+	tex_num(f, jnum(jkey(r, "r1")), 3);
+	fputs(", $R_2 = $ ", f);
+	tex_num(f, jnum(jkey(r, "r2")), 3);
+	fputs("~m give $\\sigma = $ ", f);
+	pm(f, c->sigma[B_RISE], c->sigma_err[B_RISE], 4);
+	fputs("~N/m", f);
+	band(f, c->sigma[B_RISE]);
+	fputs(".\n", f);
+}
+
+static void film_item(FILE *f, const struct ctx *c)
+{
+	struct json_object *o = bench(c, B_FILM);
+	double s = c->sigma[B_FILM], E = jnum(jkey(o, "surface_energy"));
+	struct press_fit m, e;
+	press_measures(c, &m, &e);
+	fputs("\\item \\textbf{Flat film} (no paper value): surface stress "
+	      "$\\int (p_{yy} - p_{xx})\\,dA / (2 L_x) = $ ", f);
+	pm(f, s, c->sigma_err[B_FILM], 4);
+	fputs("~N/m against the surface energy $(E_s + E_P)/(2 L_x) = $ ", f);
+	tex_num(f, E, 4);
+	fputs("~N/m", f);
+	if (isfinite(s) && isfinite(E) && E != 0)
+		fprintf(f, " (stress / energy %.2f: on a lattice the two differ)", s / E);
+	if (isfinite(s) && isfinite(m.sigma) && s > 0)
+		fprintf(f, "; the capillary pressure's mechanical $\\sigma$ is %.2f times the film stress", m.sigma / s);
+	fputs(".\n", f);
+}
+
+/* The gate's consistency part as results.json gives it; the ratio recomputed from the
+   sigmas only to show it when results.json has no verdict. */
+static void consistency(FILE *f, const struct ctx *c)
+{
+	struct json_object *g = jpath(c->res, "gate.consistency");
+	const char *list = jstr(jkey(g, "benchmarks"));
+	int pass = jbool(jkey(g, "pass")), enf = jbool(jkey(g, "enforced"));
+	double ratio = jnum(jkey(g, "ratio")), limit = jnum(jkey(g, "limit"));
+	const char *src = "results.json";
+	if (!isfinite(ratio)) {
+		double lo = INFINITY, hi = -INFINITY;
+		int n = 0, all = 1;
+		for (int b = 0; b < NBENCH; b++)
+			if (listed(list, BENCH[b])) {
+				all &= isfinite(c->sigma[b]);
+				lo = fmin(lo, c->sigma[b]);
+				hi = fmax(hi, c->sigma[b]);
+				n++;
+			}
+		ratio = all && n > 1 && lo > 0 ? hi / lo : NAN;
+		src = g ? "results.json gives none; computed here from the sigmas"
+			: "results.json has no consistency verdict; computed here from the sigmas";
+	}
+	macro_text(f, "ConsistState", state(pass));
+	macro_text(f, "ConsistVerdict", pass == 1 ? "PASS" : pass == 0 ? "FAIL" : "NO VERDICT");
+	macro_text(f, "ConsistEnforced", enf == 1 ? "enforced" : enf == 0 ? "not enforced" : "enforcement not stated");
+	macro_num(f, "ConsistRatio", ratio, 3);
+	macro_num(f, "ConsistLimit", isfinite(limit) ? limit : RATIO_MAX, 3);
+	macro_text(f, "ConsistSource", src);
+	macro_begin(f, "ConsistBenchmarks");
+	int k = 0;
+	for (int b = 0; b < NBENCH; b++)
+		if (listed(list, BENCH[b])) {
+			fputs(k++ ? ", " : "", f);
+			tex_text(f, BENCH[b]);
+		}
+	macro_end(f);
+	macro_begin(f, "ConsistFailures");
+	struct json_object *a = jkey(g, "failures");
+	size_t n = a && json_object_is_type(a, json_type_array) ? json_object_array_length(a) : 0;
+	for (size_t i = 0; i < n; i++) {
+		fputs(i ? "; " : " Missing: ", f);
+		tex_json(f, json_object_array_get_idx(a, i));
+	}
+	macro_end(f);
+}
+
+/* The pooled check of the error bars (verify/vv.c, all.error_bars) and its inputs. */
+static void error_bars(FILE *f, const struct ctx *c)
+{
+	/* the key has a dot: jkey, not jpath */
+	struct json_object *ck = jkey(jkey(c->res, "checks"), "all.error_bars");
+	double chi2 = 0;
+	int dof = 0;
+	for (int b = 0; b < NBENCH; b++) {
+		double x = jnum(jkey(bench(c, b), "scatter_chi2")), d = jnum(jkey(bench(c, b), "scatter_dof"));
+		if (d > 0 && isfinite(x)) {
+			chi2 += x;
+			dof += (int)d;
+		}
+	}
+	macro_num(f, "ErrBarValue", jnum(jkey(ck, "value")), 3);
+	macro_num(f, "ErrBarLimit", jnum(jkey(ck, "limit")), 3);
+	macro_text(f, "ErrBarState", state(jbool(jkey(ck, "pass"))));
+	macro_num(f, "ErrBarRatio", dof ? sqrt(chi2 / dof) : NAN, 3);
+	fprintf(f, "\\newcommand\\ErrBarDof{%d}\n", dof);
+	/* sqrt(chi2 / dof) of right error bars scatters by about 1 / sqrt(2 dof) */
+	macro_num(f, "ErrBarNoise", dof ? 1 / sqrt(2.0 * dof) : NAN, 2);
+}
+
+void write_compare(FILE *f, struct ctx *c)
+{
+	macro_begin(f, "PaperComparison");
+	if (!c->res) {
+		fputs("n/a (", f);
+		tex_text(f, c->res_status);
+		fputs(").", f);
+	} else {
+		fputs("\\begin{itemize}\\setlength\\itemsep{0pt}\n", f);
+		drop_item(f, c);
+		press_item(f, c);
+		rise_item(f, c);
+		film_item(f, c);
+		fputs("\\end{itemize}", f);
+	}
+	macro_end(f);
+	consistency(f, c);
+	error_bars(f, c);
+}
