@@ -184,17 +184,21 @@ static const char *enforced(int b)
 	return b > 0 ? "enforced" : b == 0 ? "not enforced" : "enforcement not stated";
 }
 
-/* A list as one small inline paragraph "a; b; c.", so that page one keeps it */
+/* A list as one small inline paragraph "a; b; c.", so that page one keeps it: past
+   LIST_MAX items the rest is counted (results.json has them all). */
+#define LIST_MAX 10
 static void write_list(FILE *f, const char *name, struct json_object *a, const char *empty)
 {
 	macro_begin(f, name);
 	size_t n = a && json_object_is_type(a, json_type_array) ? json_object_array_length(a) : 0;
 	if (n > 6)
 		fprintf(f, "(%zu) ", n);
-	for (size_t i = 0; i < n; i++) {
+	for (size_t i = 0; i < n && i < LIST_MAX; i++) {
 		fputs(i ? "; " : "", f);
 		tex_json(f, json_object_array_get_idx(a, i));
 	}
+	if (n > LIST_MAX)
+		fprintf(f, "; \\ldots{} and %zu more (all in results.json)", n - LIST_MAX);
 	fputs(n ? "." : empty, f);
 	macro_end(f);
 }
