@@ -1,37 +1,51 @@
 #!/bin/sh
 # make bench: speed of the solver on the paper's droplet (R = 0.3, Table 1, 2809
-# particles), 1000 steps. Prints the median of RUNS runs of microseconds per
-# particle-step, mean linear-solver iterations per step and the share of time in
-# neighbour search, explicit forces and the implicit solve, for the default
-# solver (CR + Woodbury) on 1 and 2 threads and for CR + block Jacobi, measured in
-# the same session so that ratios are meaningful on a shared machine.
+# particles), STEPS steps (default 300), RUNS runs of each configuration interleaved
+# (default 3), so that the configurations share the machine's state and their ratios
+# mean something on a shared machine. Prints medians: microseconds per particle-step,
+# linear iterations per step, and the milliseconds per step of each part (run.json
+# ms_per_step): neighbour search, the other per-step fields, explicit forces, the
+# preconditioner's assembly, symbolic analysis, numeric factorisation and triangular
+# solves, and the Krylov iterations (operator and Hessian products, dot products).
+# Then the ratio of the full-implicit step to the symplectic one, median of the
+# per-round ratios. The N-scaling (10^3 to 10^5 particles) is verify/bench_scale.sh
+# (make bench-scale).
 B=${1:-build}
 RUNS=${RUNS:-3}
-STEPS=${STEPS:-1000}
+STEPS=${STEPS:-300}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-field() { sed -n "s/.*\"$2\": \([0-9.e+-]*\).*/\1/p" "$1" | head -1; }
-share() { sed -n "s/.*\"$2\": \([0-9.]*\).*/\1/p" "$1" | head -1; }
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 t_end=$(awk "BEGIN {print $STEPS * 0.001}")
-printf "%-34s %10s %8s %8s %8s %8s %9s\n" "configuration (median of $RUNS)" "us/p-step" "iters" "neighb" "forces" "solve" "wall [s]"
-for conf in "woodbury 1" "woodbury 2" "block_jacobi 1"; do
-  set -- $conf
-  pc=$1; th=$2; runs=$RUNS
-  [ "$pc" = block_jacobi ] && runs=1
-  : > "$T/us"; : > "$T/it"; : > "$T/n"; : > "$T/f"; : > "$T/s"; : > "$T/w"
-  k=0
-  while [ $k -lt $runs ]; do
-    OMP_NUM_THREADS=$th "$B/mpf" verify/droplet_oscillation.ini --out "$T/run" --quiet \
-      --set t_end=$t_end --set snapshot_every=0 --set preconditioner=$pc || exit 1
-    field "$T/run/run.json" us_per_particle_step >> "$T/us"
-    field "$T/run/run.json" mean_iterations >> "$T/it"
-    share "$T/run/run.json" neighbour >> "$T/n"
-    share "$T/run/run.json" forces >> "$T/f"
-    share "$T/run/run.json" solve >> "$T/s"
-    field "$T/run/run.json" wall_s >> "$T/w"
-    k=$((k + 1))
+median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+confs="symplectic:woodbury full_implicit:woodbury symplectic:block_jacobi"
+parts="total neighbour_search fields forces assembly analysis factorisation triangular_solves krylov"
+k=0
+while [ $k -lt "$RUNS" ]; do
+  for conf in $confs; do
+    integ=${conf%%:*} pc=${conf#*:}
+    # block Jacobi needs ~450 iterations a step: one run of it is enough to see that
+    [ "$pc" = block_jacobi ] && [ $k -gt 0 ] && continue
+    OMP_NUM_THREADS=1 "$B/mpf" verify/droplet_oscillation.ini --out "$T/run" --quiet \
+      --set t_end="$t_end" --set snapshot_every=0 --set integrator="$integ" --set preconditioner="$pc" || exit 1
+    j="$T/run/run.json"
+    sed -n 's/.*"us_per_particle_step": \([0-9.e+-]*\).*/\1/p' "$j" >> "$T/$conf.us"
+    sed -n 's/.*"mean_iterations": \([0-9.e+-]*\).*/\1/p' "$j" >> "$T/$conf.it"
+    for p in $parts; do
+      sed -n "s/.*\"ms_per_step\".*\"$p\": \([0-9.e+-]*\).*/\1/p" "$j" >> "$T/$conf.$p"
+    done
   done
-  printf "%-34s %10.3f %8.1f %8.3f %8.3f %8.3f %9.1f\n" "CR + $pc, $th thread(s) x $runs" \
-    "$(median < "$T/us")" "$(median < "$T/it")" "$(median < "$T/n")" "$(median < "$T/f")" "$(median < "$T/s")" "$(median < "$T/w")"
+  k=$((k + 1))
 done
+printf "droplet R = 0.3, 2809 particles, %s steps, medians of %s interleaved runs (block Jacobi: 1)\n" "$STEPS" "$RUNS"
+printf "%-26s %9s %7s |" "configuration" "us/p-step" "iters"
+for p in $parts; do printf " %8.8s" "$p"; done
+printf "\n%-26s %9s %7s |" "" "" ""
+for p in $parts; do printf " %8s" "ms"; done
+printf "\n"
+for conf in $confs; do
+  printf "%-26s %9.3f %7.1f |" "$(echo "$conf" | tr : ' ')" "$(median < "$T/$conf.us")" "$(median < "$T/$conf.it")"
+  for p in $parts; do printf " %8.3f" "$(median < "$T/$conf.$p")"; done
+  printf "\n"
+done
+paste "$T/full_implicit:woodbury.us" "$T/symplectic:woodbury.us" | awk '{print $1 / $2}' > "$T/ratio"
+printf "full_implicit / symplectic, median of the per-round ratios: %.2f\n" "$(median < "$T/ratio")"

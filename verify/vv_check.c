@@ -210,7 +210,11 @@ static int clustering_check(const struct vv_case *vc, const struct vv_run *runs,
 static int conservation_checks(const struct vv_case *vc, const struct vv_run *runs, int nruns, struct vv_checks *ck,
 			       struct mpf_error *err)
 {
-	double mom[VV_MAX_REAL], ang[VV_MAX_REAL], bud[VV_MAX_REAL], mono[VV_MAX_REAL], rise = 0, tol = 0;
+	double mom[VV_MAX_REAL], ang[VV_MAX_REAL], bud[VV_MAX_REAL], mono[VV_MAX_REAL], rise = 0, tol = 0, loss = 0;
+	/* Backward Euler (full_implicit) dissipates by itself, beyond the dissipation function
+	   it books: its claim (the seed's) is that energy is never created, so the budget
+	   checks the rise of E_total above its start and reports the loss beside it */
+	int dissipative = vc->c.integrator == INTEG_FULL_IMPLICIT;
 	int K = 0;
 	const struct case_params *c = &vc->c;
 	for (int i = 0; i < nruns && K < VV_MAX_REAL; i++) {
@@ -241,7 +245,13 @@ static int conservation_checks(const struct vv_case *vc, const struct vv_run *ru
 		}
 		mom[K] = dp / (mN * vrms);
 		ang[K] = vv_max_drift(col[3], s.n) / (mN * R2 * rate);
-		bud[K] = vv_max_drift(col[9], s.n) / col[4][0];
+		double up0 = 0, down0 = 0;
+		for (size_t k = 0; k < s.n; k++) {
+			up0 = fmax(up0, col[9][k] - col[9][0]);
+			down0 = fmax(down0, col[9][0] - col[9][k]);
+		}
+		bud[K] = (dissipative ? up0 : vv_max_drift(col[9], s.n)) / col[4][0];
+		loss = fmax(loss, down0 / col[4][0]);
 		/* Symplectic Euler conserves a shadow energy H~ = H - (dt/2) F . u + O(dt^2), so the
 		   mechanical energy may swing by dt |F . u| = dt |d(E_P + E_s + E_g)/dt| about a
 		   non-increasing trend; C = 2 allows for the rate being sampled every output row. */
@@ -276,8 +286,14 @@ static int conservation_checks(const struct vv_case *vc, const struct vv_run *ru
 	vv_check_add(ck, nm, mx[1], sd[1], 1e-10, 1,
 		     "max |L(t) - L(0)| / (m N R^2 strain_rate), R = sqrt(N l0^2/pi), worst of %d realisations", K);
 	name_of(nm, sizeof nm, vc, "energy_budget");
-	vv_check_add(ck, nm, mx[2], sd[2], 0.01, 1,
-		     "max |E_total(t) - E_total(0)| / E_kin(0), E_total = E_kin + E_P + E_s + dissipated, worst of %d", K);
+	if (dissipative)
+		vv_check_add(ck, nm, mx[2], sd[2], 0.01, 1,
+			     "max (E_total(t) - E_total(0)) / E_kin(0), E_total = E_kin + E_P + E_s + dissipated, worst of %d "
+			     "(full_implicit: no energy created; its own numerical dissipation, not booked, took %.3g E_kin(0))",
+			     K, loss);
+	else
+		vv_check_add(ck, nm, mx[2], sd[2], 0.01, 1,
+			     "max |E_total(t) - E_total(0)| / E_kin(0), E_total = E_kin + E_P + E_s + dissipated, worst of %d", K);
 	name_of(nm, sizeof nm, vc, "emech_monotone");
 	vv_check_add(ck, nm, mx[3], sd[3], 1.0, 1,
 		     "largest rise of E_mech above its running minimum / (C dt max|d(E_P+E_s+E_g)/dt|), C = %g: "
