@@ -8,11 +8,11 @@
 CC      ?= gcc
 B       := build
 O       := out
-PKGS    := gsl inih
+PKGS    := gsl inih mpi
 CFLAGS  ?= -O2
 CFLAGS  += -std=c11 -Wall -Wextra -fopenmp -D_POSIX_C_SOURCE=200809L -MMD -MP
-CFLAGS  += $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -I/usr/include/suitesparse
-LDLIBS  := $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lcholmod -lm
+CFLAGS  += $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -I/usr/include/suitesparse -I/usr/include/hypre
+LDLIBS  := $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lHYPRE -lcholmod -lm
 CMOCKA  := $(shell pkg-config --libs cmocka 2>/dev/null)
 
 .PHONY: all deps test verify bench study study-settling report clean

@@ -17,7 +17,7 @@ static const char *const integrators[] = { "symplectic", "implicit_strain", "ful
 static const char *const viscosities[] = { "central", "vector", NULL };
 static const char *const norms[] = { "M0", "N0", NULL };
 static const char *const solvers[] = { "cr", "cg", NULL };
-static const char *const preconds[] = { "woodbury", "block_jacobi", "none", NULL };
+static const char *const preconds[] = { "woodbury", "block_jacobi", "none", "woodbury_amg", "auto", NULL };
 
 #define POS 1   /* lower bound is strict: value > lo */
 #define OFF(f) offsetof(struct case_params, f)
@@ -61,7 +61,8 @@ static const struct key keys[] = {
 	  "[choice] operator normalisation: M0 (exact) | N0 (paper's literal w = W/N0)" },
 	{ "surface_model", K_STRING, OFF(surface_model), 1, 0, 0, 0, NULL, 0, "surface-tension model from the registry (mpf --models)" },
 	{ "linear_solver", K_ENUM, OFF(linear_solver), 1, 0, 0, 0, solvers, 0, "cr (conjugate residual) | cg (conjugate gradient)" },
-	{ "preconditioner", K_ENUM, OFF(preconditioner), 1, 0, 0, 0, preconds, 0, "woodbury (exact A0^-1 by CHOLMOD) | block_jacobi (2x2) | none" },
+	{ "preconditioner", K_ENUM, OFF(preconditioner), 1, 0, 0, 0, preconds, 0, 
+	  "woodbury (exact A0^-1 by CHOLMOD) | woodbury_amg (the same, S^-1 by BoomerAMG-CG) | auto (by N) | block_jacobi (2x2) | none" },
 	{ "refactor_iterations", K_INT, OFF(refactor_iterations), 1, 0, 1e7, 0, NULL, 0,
 	  "woodbury: keep the factor while a solve takes at most this many iterations (0: every step)" },
 	{ "tolerance", K_DOUBLE, OFF(tolerance), 1, 0, 1e-2, POS, NULL, 0, "relative residual of the implicit solve" },

@@ -15,7 +15,10 @@ enum case_reading { READING_N = 0, READING_S = 1 };
 enum case_integrator { INTEG_SYMPLECTIC = 0, INTEG_IMPLICIT_STRAIN = 1, INTEG_FULL_IMPLICIT = 2 };
 enum case_viscosity { VISC_CENTRAL = 0, VISC_VECTOR = 1 };
 enum case_solver { LINSOLVE_CR = 0, LINSOLVE_CG = 1 };
-enum case_precond { PRECOND_WOODBURY = 0, PRECOND_BLOCK_JACOBI = 1, PRECOND_NONE = 2 };
+enum case_precond {
+	PRECOND_WOODBURY = 0, PRECOND_BLOCK_JACOBI = 1, PRECOND_NONE = 2, PRECOND_WOODBURY_AMG = 3,
+	PRECOND_AUTO = 4
+};
 
 struct case_shapes {
 	int n;

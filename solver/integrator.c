@@ -50,10 +50,10 @@ static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_err
 
 	/* 4: the implicit dissipative step, an SPD system over the fluid velocities */
 	struct linop A = { 2 * n, ops_apply, NULL, s };
-	if (s->c.preconditioner == PRECOND_BLOCK_JACOBI) {
+	if (s->precond == PRECOND_BLOCK_JACOBI) {
 		ops_block_jacobi_setup(s);
 		A.precond = ops_block_jacobi;
-	} else if (s->c.preconditioner == PRECOND_WOODBURY) {
+	} else if (s->precond == PRECOND_WOODBURY || s->precond == PRECOND_WOODBURY_AMG) {
 		/* an older factor is still an SPD preconditioner (of an older A0); refactor
 		   when the last solve needed more than refactor_iterations */
 		if (!s->pc || s->lres.iterations > s->c.refactor_iterations || s->c.refactor_iterations == 0) {

@@ -164,13 +164,13 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		s->lam[k] = s->c.lambda + (active ? s->c.kappa * dt : 0.0);
 	}
 	struct linop J = { 2 * n, jacobian_apply, NULL, &f };
-	if (s->c.preconditioner == PRECOND_WOODBURY) {
+	if (s->precond == PRECOND_WOODBURY || s->precond == PRECOND_WOODBURY_AMG) {
 		if ((st = woodbury_setup(s, err))) {
 			full_free(&f);
 			return st;
 		}
 		J.precond = full_woodbury;
-	} else if (s->c.preconditioner == PRECOND_BLOCK_JACOBI) {
+	} else if (s->precond == PRECOND_BLOCK_JACOBI) {
 		ops_block_jacobi_setup(s);
 		J.precond = full_jacobi;
 	}

@@ -9,6 +9,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "amg.h"
 #include "output.h"
 #include "precond.h"
 #include "sim.h"
@@ -95,7 +96,9 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 	fprintf(f, "  \"time_share\": {\"neighbour\": %.4f, \"forces\": %.4f, \"solve\": %.4f},\n",
 		tot > 0 ? s->tm.neighbour / tot : 0, tot > 0 ? s->tm.forces / tot : 0,
 		tot > 0 ? s->tm.solve / tot : 0);
+	fprintf(f, "  \"preconditioner\": \"%s\",\n", precond_name(s->precond));
 	fprintf(f, "  \"preconditioner_factorisations\": %ld,\n", woodbury_factorisations(s->pc));
+	fprintf(f, "  \"inner_iterations\": %.4g,\n", woodbury_inner_iterations(s->pc));
 	fprintf(f, "  \"N0\": %.12g,\n  \"M0\": %.12g,\n  \"Ns0\": %.12g,\n  \"Cn\": %.12g,\n"
 		"  \"kappa\": %.12g,\n  \"lambda\": %.12g,\n  \"rho0\": %.12g,\n  \"dt_limit_surface\": %.6g,\n",
 		s->k.N0, s->k.M0, s->k.Ns0, s->k.Cn, s->c.kappa, s->c.lambda, s->k.rho0, dt_limit);
@@ -158,11 +161,20 @@ int main(int argc, char **argv)
 	if (sim_init(&s, &c, &err)) {
 		fprintf(stderr, "mpf: %s: %s\n", casefile, err.msg);
 		sim_free(&s);
+		amg_stop();
+		return 2;
+	}
+	/* hypre needs MPI; start it only for a run that uses it (MPI_Init is ~0.4 s) */
+	if (s.precond == PRECOND_WOODBURY_AMG && amg_start(&err)) {
+		fprintf(stderr, "mpf: %s\n", err.msg);
+		sim_free(&s);
+		amg_stop();
 		return 2;
 	}
 	if (output_mkdirs(out)) {
 		fprintf(stderr, "mpf: cannot create output folder '%s': %s\n", out, strerror(errno));
 		sim_free(&s);
+		amg_stop();
 		return 2;
 	}
 	char path[4096];
@@ -180,6 +192,7 @@ int main(int argc, char **argv)
 	if (!series) {
 		fprintf(stderr, "mpf: cannot write '%s': %s\n", path, strerror(errno));
 		sim_free(&s);
+		amg_stop();
 		return 2;
 	}
 	output_series_header(series);
@@ -236,5 +249,6 @@ int main(int argc, char **argv)
 	if (st)
 		fprintf(stderr, "mpf: %s: run failed: %s\n", casefile, err.msg);
 	sim_free(&s);
+	amg_stop();
 	return st ? 3 : 0;
 }

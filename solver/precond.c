@@ -5,16 +5,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "amg.h"
 #include "sim.h"
 
 struct woodbury {
 	cholmod_common cm;
+	int amg;               /* S^-1 by AMG-preconditioned CG instead of CHOLMOD */
 	cholmod_sparse *C;     /* n x 2 nf */
 	cholmod_factor *L;     /* of alpha I + C C^T */
+	cholmod_sparse *S;     /* alpha I + C C^T, for AMG */
+	struct amg *h;
 	cholmod_dense *rr, *y, *w, *t, *Ywork, *Ework;
 	size_t n, nf;
 	double alpha;
-	long factors;
+	long factors, solves, inner;
 };
 
 void woodbury_free(struct woodbury *w)
@@ -23,6 +27,8 @@ void woodbury_free(struct woodbury *w)
 		return;
 	cholmod_free_sparse(&w->C, &w->cm);
 	cholmod_free_factor(&w->L, &w->cm);
+	cholmod_free_sparse(&w->S, &w->cm);
+	amg_free(w->h);
 	cholmod_free_dense(&w->rr, &w->cm);
 	cholmod_free_dense(&w->y, &w->cm);
 	cholmod_free_dense(&w->w, &w->cm);
@@ -85,6 +91,45 @@ static cholmod_sparse *assemble(struct sim *s, cholmod_common *cm)
 	return C;
 }
 
+/* S = alpha I + C C^T with every diagonal entry present (a wall particle out of
+   reach of the fluid has an empty row of C C^T). */
+static cholmod_sparse *scalar_system(cholmod_sparse *C, double alpha, cholmod_common *cm)
+{
+	cholmod_sparse *G = cholmod_aat(C, NULL, 0, 1, cm);
+	if (!G)
+		return NULL;
+	size_t n = C->nrow;
+	const int *gp = G->p, *gi = G->i;
+	const double *gx = G->x;
+	cholmod_sparse *S = cholmod_allocate_sparse(n, n, (size_t)gp[n] + n, 1, 1, 0, CHOLMOD_REAL, cm);
+	if (!S) {
+		cholmod_free_sparse(&G, cm);
+		return NULL;
+	}
+	int *sp = S->p, *si = S->i;
+	double *sx = S->x;
+	int at = 0;
+	for (size_t j = 0; j < n; j++) {
+		sp[j] = at;
+		int diag = -1;
+		for (int q = gp[j]; q < gp[j + 1]; q++) {
+			if (gi[q] == (int)j)
+				diag = at;
+			si[at] = gi[q];
+			sx[at++] = gx[q];
+		}
+		if (diag < 0) {
+			diag = at;
+			si[at] = (int)j;
+			sx[at++] = 0.0;
+		}
+		sx[diag] += alpha;
+	}
+	sp[n] = at;
+	cholmod_free_sparse(&G, cm);
+	return S;
+}
+
 int woodbury_setup(struct sim *s, struct mpf_error *err)
 {
 	struct woodbury *w = s->pc;
@@ -104,6 +149,7 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 		w->cm.final_ll = 0;
 		w->cm.print = 0;
 		w->cm.error_handler = NULL;
+		w->amg = s->precond == PRECOND_WOODBURY_AMG;
 		s->pc = w;
 	}
 	cholmod_common *cm = &w->cm;
@@ -113,10 +159,27 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 	if (!w->C)
 		return mpf_fail(err, MPF_ENOMEM, "preconditioner: cannot assemble C");
 	w->alpha = s->k.m / s->c.dt;
-	w->L = cholmod_analyze(w->C, cm);
-	double beta[2] = { w->alpha, 0.0 };
-	if (!w->L || !cholmod_factorize_p(w->C, beta, NULL, 0, w->L, cm) || cm->status != CHOLMOD_OK)
-		return mpf_fail(err, MPF_ENOCONV, "preconditioner: CHOLMOD factorisation failed (status %d)", cm->status);
+	if (w->amg) {
+		cholmod_free_sparse(&w->S, cm);
+		w->S = scalar_system(w->C, w->alpha, cm);
+		if (!w->S)
+			return mpf_fail(err, MPF_ENOMEM, "preconditioner: cannot form alpha I + C C^T");
+		int st = amg_setup(&w->h, n, w->S->p, w->S->i, w->S->x, err);
+		if (st)
+			return st;
+		if (!w->w || w->n != n) {
+			cholmod_free_dense(&w->w, cm);
+			w->w = cholmod_zeros(n, 1, CHOLMOD_REAL, cm);
+			if (!w->w)
+				return mpf_fail(err, MPF_ENOMEM, "preconditioner: out of memory");
+		}
+	} else {
+		w->L = cholmod_analyze(w->C, cm);
+		double beta[2] = { w->alpha, 0.0 };
+		if (!w->L || !cholmod_factorize_p(w->C, beta, NULL, 0, w->L, cm) || cm->status != CHOLMOD_OK)
+			return mpf_fail(err, MPF_ENOCONV, "preconditioner: CHOLMOD factorisation failed (status %d)",
+					cm->status);
+	}
 	w->factors++;
 	if (w->n != n || w->nf != nf || !w->rr) {
 		cholmod_free_dense(&w->rr, cm);
@@ -143,7 +206,13 @@ void woodbury_apply(void *sim, const double *r, double *z)
 	memcpy(rr, r, nf * sizeof *rr);
 	memcpy(rr + nf, r + n, nf * sizeof *rr);
 	cholmod_sdmult(w->C, 0, one, zero, w->rr, w->y, cm);
-	cholmod_solve2(CHOLMOD_A, w->L, w->y, NULL, &w->w, NULL, &w->Ywork, &w->Ework, cm);
+	/* an inner CG that stops short (amg.c: 500 iterations) leaves a worse
+	   preconditioner: the outer solve then takes more iterations or fails */
+	if (w->amg)
+		amg_solve(w->h, w->y->x, w->w->x, WOODBURY_AMG_TOL, &w->inner);
+	else
+		cholmod_solve2(CHOLMOD_A, w->L, w->y, NULL, &w->w, NULL, &w->Ywork, &w->Ework, cm);
+	w->solves++;
 	cholmod_sdmult(w->C, 1, one, zero, w->w, w->t, cm);
 	const double *t = w->t->x;
 	double ia = 1.0 / w->alpha;
@@ -158,4 +227,22 @@ void woodbury_apply(void *sim, const double *r, double *z)
 long woodbury_factorisations(const struct woodbury *w)
 {
 	return w ? w->factors : 0;
+}
+
+double woodbury_inner_iterations(const struct woodbury *w)
+{
+	return w && w->amg && w->solves ? (double)w->inner / w->solves : 0.0;
+}
+
+int precond_resolve(int preconditioner, size_t nf)
+{
+	if (preconditioner != PRECOND_AUTO)
+		return preconditioner;
+	return nf < PRECOND_AUTO_CROSSOVER ? PRECOND_WOODBURY : PRECOND_WOODBURY_AMG;
+}
+
+const char *precond_name(int preconditioner)
+{
+	static const char *const names[] = { "woodbury", "block_jacobi", "none", "woodbury_amg", "auto" };
+	return preconditioner >= 0 && preconditioner <= PRECOND_AUTO ? names[preconditioner] : "?";
 }

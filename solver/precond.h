@@ -5,10 +5,13 @@
    Lambda^(1/2) B and alpha = m/dt, the Woodbury identity gives the exact inverse
        A0^-1 = (1/alpha) [I - C^T (alpha I + C C^T)^-1 C],
    where alpha I + C C^T is a scalar, Laplacian-like SPD matrix over the particles;
-   CHOLMOD factorises it. The shear-viscous part K_mu is left to the Krylov
+   CHOLMOD factorises it, or (woodbury_amg) hypre's BoomerAMG preconditions CG on
+   it to WOODBURY_AMG_TOL (amg.h says why one V-cycle is not enough). The shear-viscous part K_mu is left to the Krylov
    iteration (mu = 1e-10 in Table 1, so CR converges in one or two iterations). */
 #ifndef MPF_PRECOND_H
 #define MPF_PRECOND_H
+
+#include <stddef.h>
 
 #include "status.h"
 
@@ -22,5 +25,20 @@ void woodbury_apply(void *sim, const double *r, double *z);
 void woodbury_free(struct woodbury *w);
 /* How many factorisations so far (one per step that used the preconditioner). */
 long woodbury_factorisations(const struct woodbury *w);
+/* AMG path: mean CG iterations per application of S^-1 (0 for CHOLMOD). */
+double woodbury_inner_iterations(const struct woodbury *w);
+
+/* Relative residual of the inner CG on S. The outer CR then sees a preconditioner
+   within ~1e-13 of the exact, fixed A0^-1: measured, it converges in as many
+   iterations as with CHOLMOD. */
+#ifndef WOODBURY_AMG_TOL
+#define WOODBURY_AMG_TOL 1e-13
+#endif
+
+/* The preconditioner a case runs with: `auto` resolved by the number of fluid
+   particles: CHOLMOD below PRECOND_AUTO_CROSSOVER, AMG from it on. MEASURED: */
+#define PRECOND_AUTO_CROSSOVER 20000
+int precond_resolve(int preconditioner, size_t nf);
+const char *precond_name(int preconditioner);
 
 #endif
