@@ -36,8 +36,14 @@ double woodbury_inner_iterations(const struct woodbury *w);
 #endif
 
 /* The preconditioner a case runs with: `auto` resolved by the number of fluid
-   particles: CHOLMOD below PRECOND_AUTO_CROSSOVER, AMG from it on. MEASURED: */
-#define PRECOND_AUTO_CROSSOVER 20000
+   particles, CHOLMOD below PRECOND_AUTO_CROSSOVER and AMG from it on. Measured by
+   verify/bench_scale.sh (the drop scaled, 50 steps, 1 thread, medians of 3 runs up
+   to 10^4, one run above), microseconds per particle-step CHOLMOD / AMG:
+     N = 997: 4.75 / 15.3   2997: 6.65 / 18.9   10005: 12.4 / 21.6
+     30001: 26.6 / 26.7   100025: 49.9 / 29.2
+   CHOLMOD grows like N^0.5 per particle (the N^1.5 factorisation), AMG by 1.4
+   per decade (its CG iterations per S^-1 go from 30 to 45); they meet at 3.0e4. */
+#define PRECOND_AUTO_CROSSOVER 30000
 int precond_resolve(int preconditioner, size_t nf);
 const char *precond_name(int preconditioner);
 
