@@ -149,11 +149,13 @@ int amg_setup(struct amg **hp, size_t n, const int *p, const int *i, const doubl
 	     the same, theta 0.5                                   6.96e9  29.6
 	     PMIS, hybrid sym. GS                                  5.12e9  35.0
 	     HMIS, l1-sym. GS, one level of aggressive coarsening  4.28e9  45.2  <- this
-	   and by wall time at N = 10^4 (rejected, all slower than the above): Falgout
-	   coarsening, classical interpolation, Pmax unlimited, 2 sweeps, theta 0.1,
-	   Chebyshev and l1-Jacobi smoothers (1.3 to 2.7 times the CG iterations). S,
-	   the square of the divergence, has near-null modes that are not smooth, so no
-	   choice brings AMG below ~30 CG iterations for 13 digits. */
+	   Rejected by a screen of 5 steps at N = 10^4 under load (us per particle-step,
+	   CG iterations; HMIS with l1-sym. GS: 62, 39): Falgout coarsening 108, 39;
+	   classical interpolation 77, 43; 2 sweeps with theta 0.5 87, 25; theta 0.1
+	   82, 56; Chebyshev smoother 75, 51; l1-Jacobi 88, 92; Pmax unlimited (20 steps)
+	   40, 37 against 35, 35. No choice brought AMG below ~30 CG iterations for 13
+	   digits; a likely reason (not checked) is that S, built from the square of the
+	   divergence, has near-null modes that are not geometrically smooth. */
 	HYPRE_BoomerAMGCreate(&h->prec);
 	HYPRE_BoomerAMGSetPrintLevel(h->prec, 0);
 	HYPRE_BoomerAMGSetMaxIter(h->prec, 1);

@@ -29,8 +29,12 @@ long woodbury_factorisations(const struct woodbury *w);
 double woodbury_inner_iterations(const struct woodbury *w);
 
 /* Relative residual of the inner CG on S. The outer CR then sees a preconditioner
-   within ~1e-13 of the exact, fixed A0^-1: measured, it converges in as many
-   iterations as with CHOLMOD. */
+   within ~1e-13 of the exact, fixed A0^-1 and converges in as many iterations as
+   with CHOLMOD (2). Measured at N = 10^4, 20 steps (outer CR iterations per step,
+   inner CG per S^-1, us per particle-step under load): 1e-13: 2, 35, 32;
+   1e-10: 3, 27, 35; 1e-8: 3.2, 20, 30; 1e-6: 5.6, 15, 47; 1e-4: CR stalls. Looser
+   tolerances save little, because CR applies the preconditioner twice per
+   iteration, and they leave a preconditioner that changes from one call to the next. */
 #ifndef WOODBURY_AMG_TOL
 #define WOODBURY_AMG_TOL 1e-13
 #endif
