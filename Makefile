@@ -12,13 +12,13 @@
 CC      ?= gcc
 B       := build
 O       := out
-PKGS    := gsl inih
+PKGS    := gsl inih mpi
 # The user's CFLAGS, CPPFLAGS and LDFLAGS (command line or environment) add to the
 # flags the build needs (BUILD_*), they do not replace them; CFLAGS comes last, so
 # that its -O wins.
 CFLAGS  ?= -O2
 BUILD_CFLAGS = -std=c11 -Wall -Wextra -fopenmp -D_POSIX_C_SOURCE=200809L -MMD -MP \
-               $(PKG_CFLAGS) -I/usr/include/suitesparse $(CPPFLAGS) $(CFLAGS)
+               $(PKG_CFLAGS) -I/usr/include/suitesparse -I/usr/include/hypre $(CPPFLAGS) $(CFLAGS)
 BUILD_LDFLAGS = $(BUILD_CFLAGS) $(LDFLAGS)
 # The packages' flags are read when a recipe first needs them, never when make parses
 # this file: on a fresh machine the packages arrive with the $(B)/.deps stamp, which
@@ -26,7 +26,7 @@ BUILD_LDFLAGS = $(BUILD_CFLAGS) $(LDFLAGS)
 lazy    = $(eval $(1) := $$(shell $(2)))$($(1))
 PKG_CFLAGS   = $(call lazy,PKG_CFLAGS,pkg-config --cflags $(PKGS))
 PKG_LIBS     = $(call lazy,PKG_LIBS,pkg-config --libs $(PKGS))
-BUILD_LIBS   = $(PKG_LIBS) -lcholmod -lm $(LDLIBS)
+BUILD_LIBS   = $(PKG_LIBS) -lHYPRE -lcholmod -lm $(LDLIBS)
 CMOCKA       = $(call lazy,CMOCKA,pkg-config --libs cmocka)
 RENDER_CFLAGS = $(call lazy,RENDER_CFLAGS,pkg-config --cflags osmesa libpng)
 RENDER_LIBS  = $(call lazy,RENDER_LIBS,pkg-config --libs osmesa libpng)

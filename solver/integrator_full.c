@@ -310,13 +310,13 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	/* the recurrence of CR drifts to ~1e-10 of the residual (linsolve.c): fine for the
 	   inexact Newton steps, whose forcing terms lie far above that */
 	struct linop J = { 2 * n, jacobian_apply, NULL, &f, 1e-8 };
-	if (s->c.preconditioner == PRECOND_WOODBURY) {
+	if (s->precond == PRECOND_WOODBURY || s->precond == PRECOND_WOODBURY_AMG) {
 		if ((st = woodbury_setup(s, err))) {
 			full_free(&f);
 			return st;
 		}
 		J.precond = full_woodbury;
-	} else if (s->c.preconditioner == PRECOND_BLOCK_JACOBI) {
+	} else if (s->precond == PRECOND_BLOCK_JACOBI) {
 		ops_block_jacobi_setup(s);
 		J.precond = full_jacobi;
 	}

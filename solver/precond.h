@@ -5,10 +5,13 @@
    Lambda^(1/2) B and alpha = m/dt, the Woodbury identity gives the exact inverse
        A0^-1 = (1/alpha) [I - C^T (alpha I + C C^T)^-1 C],
    where alpha I + C C^T is a scalar, Laplacian-like SPD matrix over the particles;
-   CHOLMOD factorises it. The shear-viscous part K_mu is left to the Krylov
+   CHOLMOD factorises it, or (woodbury_amg) hypre's BoomerAMG preconditions CG on
+   it to WOODBURY_AMG_TOL (amg.h says why one V-cycle is not enough). The shear-viscous part K_mu is left to the Krylov
    iteration (mu = 1e-10 in Table 1, so CR converges in one or two iterations). */
 #ifndef MPF_PRECOND_H
 #define MPF_PRECOND_H
+
+#include <stddef.h>
 
 #include "status.h"
 
@@ -22,5 +25,30 @@ void woodbury_apply(void *sim, const double *r, double *z);
 void woodbury_free(struct woodbury *w);
 /* How many factorisations so far (one per step that used the preconditioner). */
 long woodbury_factorisations(const struct woodbury *w);
+/* AMG path: mean CG iterations per application of S^-1 (0 for CHOLMOD). */
+double woodbury_inner_iterations(const struct woodbury *w);
+
+/* Relative residual of the inner CG on S. The outer CR then sees a preconditioner
+   within ~1e-13 of the exact, fixed A0^-1 and converges in as many iterations as
+   with CHOLMOD (2). Measured at N = 10^4, 20 steps (outer CR iterations per step,
+   inner CG per S^-1, us per particle-step under load): 1e-13: 2, 35, 32;
+   1e-10: 3, 27, 35; 1e-8: 3.2, 20, 30; 1e-6: 5.6, 15, 47; 1e-4: CR stalls. Looser
+   tolerances save little, because CR applies the preconditioner twice per
+   iteration, and they leave a preconditioner that changes from one call to the next. */
+#ifndef WOODBURY_AMG_TOL
+#define WOODBURY_AMG_TOL 1e-13
+#endif
+
+/* The preconditioner a case runs with: `auto` resolved by the number of fluid
+   particles, CHOLMOD below PRECOND_AUTO_CROSSOVER and AMG from it on. Measured by
+   verify/bench_scale.sh (the drop scaled, 50 steps, 1 thread, medians of 3 runs up
+   to 10^4, one run above), microseconds per particle-step CHOLMOD / AMG:
+     N = 997: 4.75 / 15.3   2997: 6.65 / 18.9   10005: 12.4 / 21.6
+     30001: 26.6 / 26.7   100025: 49.9 / 29.2
+   CHOLMOD grows like N^0.5 per particle (the N^1.5 factorisation), AMG by 1.4
+   per decade (its CG iterations per S^-1 go from 30 to 45); they meet at 3.0e4. */
+#define PRECOND_AUTO_CROSSOVER 30000
+int precond_resolve(int preconditioner, size_t nf);
+const char *precond_name(int preconditioner);
 
 #endif
