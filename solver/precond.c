@@ -6,16 +6,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "amg.h"
 #include "sim.h"
 
 struct woodbury {
 	cholmod_common cm;
+	int amg;               /* S^-1 by AMG-preconditioned CG instead of CHOLMOD */
 	cholmod_sparse *C;     /* n x 2 nf */
 	cholmod_factor *L;     /* of alpha I + C C^T */
+	cholmod_sparse *S;     /* alpha I + C C^T, for AMG */
+	struct amg *h;
 	cholmod_dense *rr, *y, *w, *t, *Ywork, *Ework;
 	size_t n, nf;
 	double alpha;
-	long factors;
+	long factors, solves, inner;
 };
 
 void woodbury_free(struct woodbury *w)
@@ -24,6 +28,8 @@ void woodbury_free(struct woodbury *w)
 		return;
 	cholmod_free_sparse(&w->C, &w->cm);
 	cholmod_free_factor(&w->L, &w->cm);
+	cholmod_free_sparse(&w->S, &w->cm);
+	amg_free(w->h);
 	cholmod_free_dense(&w->rr, &w->cm);
 	cholmod_free_dense(&w->y, &w->cm);
 	cholmod_free_dense(&w->w, &w->cm);
@@ -86,6 +92,45 @@ static cholmod_sparse *assemble(struct sim *s, cholmod_common *cm)
 	return C;
 }
 
+/* S = alpha I + C C^T with every diagonal entry present (a wall particle out of
+   reach of the fluid has an empty row of C C^T). */
+static cholmod_sparse *scalar_system(cholmod_sparse *C, double alpha, cholmod_common *cm)
+{
+	cholmod_sparse *G = cholmod_aat(C, NULL, 0, 1, cm);
+	if (!G)
+		return NULL;
+	size_t n = C->nrow;
+	const int *gp = G->p, *gi = G->i;
+	const double *gx = G->x;
+	cholmod_sparse *S = cholmod_allocate_sparse(n, n, (size_t)gp[n] + n, 1, 1, 0, CHOLMOD_REAL, cm);
+	if (!S) {
+		cholmod_free_sparse(&G, cm);
+		return NULL;
+	}
+	int *sp = S->p, *si = S->i;
+	double *sx = S->x;
+	int at = 0;
+	for (size_t j = 0; j < n; j++) {
+		sp[j] = at;
+		int diag = -1;
+		for (int q = gp[j]; q < gp[j + 1]; q++) {
+			if (gi[q] == (int)j)
+				diag = at;
+			si[at] = gi[q];
+			sx[at++] = gx[q];
+		}
+		if (diag < 0) {
+			diag = at;
+			si[at] = (int)j;
+			sx[at++] = 0.0;
+		}
+		sx[diag] += alpha;
+	}
+	sp[n] = at;
+	cholmod_free_sparse(&G, cm);
+	return S;
+}
+
 int woodbury_setup(struct sim *s, struct mpf_error *err)
 {
 	struct woodbury *w = s->pc;
@@ -105,6 +150,7 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 		w->cm.final_ll = 0;
 		w->cm.print = 0;
 		w->cm.error_handler = NULL;
+		w->amg = s->precond == PRECOND_WOODBURY_AMG;
 		s->pc = w;
 	}
 	cholmod_common *cm = &w->cm;
@@ -115,12 +161,31 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 	if (!w->C)
 		return mpf_fail(err, MPF_ENOMEM, "preconditioner: cannot assemble C");
 	w->alpha = sim_alpha(s);
-	double t1 = omp_get_wtime();
-	w->L = cholmod_analyze(w->C, cm);
-	double t2 = omp_get_wtime();
-	double beta[2] = { w->alpha, 0.0 };
-	if (!w->L || !cholmod_factorize_p(w->C, beta, NULL, 0, w->L, cm) || cm->status != CHOLMOD_OK)
-		return mpf_fail(err, MPF_ENOCONV, "preconditioner: CHOLMOD factorisation failed (status %d)", cm->status);
+	double t1 = omp_get_wtime(), t2 = t1;
+	if (w->amg) {
+		cholmod_free_sparse(&w->S, cm);
+		w->S = scalar_system(w->C, w->alpha, cm);
+		if (!w->S)
+			return mpf_fail(err, MPF_ENOMEM, "preconditioner: cannot form alpha I + C C^T");
+		t2 = omp_get_wtime();
+		int st = amg_setup(&w->h, n, w->S->p, w->S->i, w->S->x, err);
+		if (st)
+			return st;
+		if (!w->w || w->n != n) {
+			cholmod_free_dense(&w->w, cm);
+			w->w = cholmod_zeros(n, 1, CHOLMOD_REAL, cm);
+			if (!w->w)
+				return mpf_fail(err, MPF_ENOMEM, "preconditioner: out of memory");
+		}
+	} else {
+		w->L = cholmod_analyze(w->C, cm);
+		t2 = omp_get_wtime();
+		double beta[2] = { w->alpha, 0.0 };
+		if (!w->L || !cholmod_factorize_p(w->C, beta, NULL, 0, w->L, cm) || cm->status != CHOLMOD_OK)
+			return mpf_fail(err, MPF_ENOCONV, "preconditioner: CHOLMOD factorisation failed (status %d)",
+					cm->status);
+	}
+	/* AMG: analysis is forming S, factorisation the AMG setup, triangular the inner CG */
 	double t3 = omp_get_wtime();
 	s->tm.assembly += t1 - t0;
 	s->tm.analysis += t2 - t1;
@@ -151,9 +216,15 @@ void woodbury_apply(void *sim, const double *r, double *z)
 	memcpy(rr, r, nf * sizeof *rr);
 	memcpy(rr + nf, r + n, nf * sizeof *rr);
 	cholmod_sdmult(w->C, 0, one, zero, w->rr, w->y, cm);
+	/* an inner CG that stops short (amg.c: 500 iterations) leaves a worse
+	   preconditioner: the outer solve then takes more iterations or fails */
 	double t0 = omp_get_wtime();
-	cholmod_solve2(CHOLMOD_A, w->L, w->y, NULL, &w->w, NULL, &w->Ywork, &w->Ework, cm);
+	if (w->amg)
+		amg_solve(w->h, w->y->x, w->w->x, WOODBURY_AMG_TOL, &w->inner);
+	else
+		cholmod_solve2(CHOLMOD_A, w->L, w->y, NULL, &w->w, NULL, &w->Ywork, &w->Ework, cm);
 	s->tm.triangular += omp_get_wtime() - t0;
+	w->solves++;
 	cholmod_sdmult(w->C, 1, one, zero, w->w, w->t, cm);
 	const double *t = w->t->x;
 	double ia = 1.0 / w->alpha;
@@ -168,4 +239,22 @@ void woodbury_apply(void *sim, const double *r, double *z)
 long woodbury_factorisations(const struct woodbury *w)
 {
 	return w ? w->factors : 0;
+}
+
+double woodbury_inner_iterations(const struct woodbury *w)
+{
+	return w && w->amg && w->solves ? (double)w->inner / w->solves : 0.0;
+}
+
+int precond_resolve(int preconditioner, size_t nf)
+{
+	if (preconditioner != PRECOND_AUTO)
+		return preconditioner;
+	return nf < PRECOND_AUTO_CROSSOVER ? PRECOND_WOODBURY : PRECOND_WOODBURY_AMG;
+}
+
+const char *precond_name(int preconditioner)
+{
+	static const char *const names[] = { "woodbury", "block_jacobi", "none", "woodbury_amg", "auto" };
+	return preconditioner >= 0 && preconditioner <= PRECOND_AUTO ? names[preconditioner] : "?";
 }
