@@ -314,7 +314,9 @@ int main(int argc, char **argv)
 				dof += b[c].scatter_dof;
 			}
 		double ratio = dof ? sqrt(chi2 / dof) : NAN;
-		vv_check_add(&ck, "all.error_bars", fmax(ratio, 1.0 / ratio), 0.0, VV_ERRBAR_FACTOR, 1,
+		/* sd: sqrt(chi2 / dof) is known to about 1 / sqrt(2 dof) of itself */
+		double q = fmax(ratio, 1.0 / ratio);
+		vv_check_add(&ck, "all.error_bars", q, dof ? q / sqrt(2.0 * dof) : 0.0, VV_ERRBAR_FACTOR, 1,
 			     "pooled over %d degrees of freedom, the realisations scatter %.2f times what their "
 			     "within-run errors predict (1 when right; limit: a factor %g either way)",
 			     dof, ratio, VV_ERRBAR_FACTOR);
