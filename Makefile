@@ -186,6 +186,10 @@ $(O)/study/%/row.csv: verify/study/study.sh verify/study/film.ini verify/study/d
 # hypothesis 6: period against amplitude (uses the harness's oscillation fit)
 $(O)/study/amplitude/amplitude.csv: verify/study/amplitude.sh verify/droplet_oscillation.ini $(B)/mpf $(B)/vv
 	@RUN="$(RUN)" sh verify/study/amplitude.sh $(B) $(O)/study/amplitude
+# issue 8: does the settling protocol change the equilibrium? (one long R = 0.2 run)
+.PHONY: study-protocol
+study-protocol: $(B)/mpf
+	@RUN='$(RUN)' sh verify/study/protocol.sh $(B) $(O)/runs $(O)/study/protocol
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
 study-settling: $(B)/mpf
 	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling

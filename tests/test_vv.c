@@ -61,6 +61,21 @@ static void test_combine(void **state)
 	assert_true(fabs(m.se - 1) < 1e-15);  /* sd = sqrt 2, se = sqrt(2 / 2) */
 }
 
+/* An AR(1) series y_i = 0.9 y_i-1 + e_i, e_i about normal (sum of 12 uniforms - 6),
+   continuing from the generator state r and the last value v. */
+static void ar1(double *y, int n, unsigned long long *r, double *v)
+{
+	for (int i = 0; i < n; i++) {
+		double u = 0;
+		for (int k = 0; k < 12; k++) {
+			*r = *r * 6364136223846793005ULL + 1442695040888963407ULL;
+			u += (double)(*r >> 11) / 9007199254740992.0;
+		}
+		*v = 0.9 * *v + (u - 6.0);
+		y[i] = *v;
+	}
+}
+
 /* Block averaging and the inefficiency see correlation that white-noise formulas miss:
    an AR(1) series with rho = 0.9 has g = (1 + rho) / (1 - rho) = 19. */
 static void test_correlated_errors(void **state)
@@ -70,16 +85,9 @@ static void test_correlated_errors(void **state)
 	static double y[N], t[N];
 	unsigned long long r = 7;
 	double v = 0;
-	for (int i = 0; i < N; i++) {
-		double u = 0;
-		for (int k = 0; k < 12; k++) {
-			r = r * 6364136223846793005ULL + 1442695040888963407ULL;
-			u += (double)(r >> 11) / 9007199254740992.0;
-		}
-		v = 0.9 * v + (u - 6.0);
-		y[i] = v;
+	ar1(y, N, &r, &v);
+	for (int i = 0; i < N; i++)
 		t[i] = i;
-	}
 	double g = vv_inefficiency(y, N);
 	print_message("  AR(1), rho 0.9: g = %.2f (19 expected)\n", g);
 	assert_true(g > 15 && g < 23);
@@ -94,15 +102,7 @@ static void test_correlated_errors(void **state)
 	int alarms = 0;
 	for (int rep = 0; rep < 400; rep++) {
 		enum { M = 2048 };
-		for (int i = 0; i < M; i++) {
-			double u = 0;
-			for (int k = 0; k < 12; k++) {
-				r = r * 6364136223846793005ULL + 1442695040888963407ULL;
-				u += (double)(r >> 11) / 9007199254740992.0;
-			}
-			v = 0.9 * v + (u - 6.0);
-			y[i] = v;
-		}
+		ar1(y, M, &r, &v);
 		assert_int_equal(vv_time_average(t, y, M, 0, M, &a), 0);
 		alarms += !a.settled;
 	}

@@ -148,6 +148,10 @@ struct vv_mean {
    chi2 = sum (x_k - mean)^2 / e_k^2 with n - 1 dof (NaN unless every e_k is known). */
 void vv_combine(const double *x, const double *e, int n, struct vv_mean *m);
 void vv_put_mean(struct vv_bench *b, const struct vv_mean *m);
+/* The equilibrium rule's verdict: the rule as text, the check <case>.equilibrium
+   (nbad of n units did not meet it) and a caveat when any did not. */
+void vv_equilibrium_report(const struct vv_case *vc, struct vv_bench *b, struct vv_checks *ck, const char *what,
+			   const char *units, int nbad, int n);
 double vv_mean(const double *a, int n, double *sd);
 /* Indices [i0, i1) of the samples with t in [t0, t1]. */
 void vv_window(const double *t, size_t n, double t0, double t1, size_t *i0, size_t *i1);

@@ -79,21 +79,9 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	vv_put_array(b, "sigma_err_k", errk, K);
 	vv_put_array(b, "stress_drift_k", drift, K);
 	vv_put_array(b, "settled", still, K);
-	vv_put_text(b, "equilibrium_rule",
-		    "over the last %g of each run, |drift of the stress| <= max(%g sqrt(12) se, %g |mean|)", vc->avg_window,
-		    VV_DRIFT_SE, VV_DRIFT_REL);
 	vv_put_text(b, "sigma_err_note", "per run: block-averaged se of the time mean; over the realisations: "
 		    "se = sqrt(max(sd^2, rms se^2) / K)");
-	{
-		char nm[96];
-		snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
-		vv_check_add(ck, nm, K - nstill, 0, 0, 1,
-			     "realisations whose stress drifted over the last %g beyond max(%g sqrt(12) se, %g |mean|): "
-			     "%d of %d", vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, K - nstill, K);
-	}
-	if (nstill < K)
-		vv_put_text(b, "caveat", "in %d of %d realisations the stress drifts beyond the equilibrium rule",
-			    K - nstill, K);
+	vv_equilibrium_report(vc, b, ck, "the stress", "realisations", K - nstill, K);
 	snprintf(b->summary, sizeof b->summary, "surface stress %.4f +- %.4f, surface energy %.4f, settled %d/%d",
 		 b->sigma, b->sigma_err, E, nstill, K);
 	return MPF_OK;

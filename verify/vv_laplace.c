@@ -175,22 +175,10 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	vv_put_array(b, "parasitic_ratio", par, nr);
 	vv_put(b, "avg_window", vc->avg_window);
 	vv_put(b, "settle_until", c->settle_until);
-	vv_put_text(b, "equilibrium_rule",
-		    "over the last %g of each run, |drift of p_mech| <= max(%g sqrt(12) se, %g |mean|)", vc->avg_window,
-		    VV_DRIFT_SE, VV_DRIFT_REL);
 	vv_put_text(b, "sigma_err_note",
 		    "per run: block-averaged se of the time mean; per radius: se = sqrt(max(sd^2, rms se^2) / K); "
 		    "slope error of the weighted fit over radii, Birge-scaled when chi2/dof > 1");
-	{
-		char nm[96];
-		snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
-		vv_check_add(ck, nm, nr - nset, 0, 0, 1,
-			     "radii whose p_mech drifted over the last %g beyond max(%g sqrt(12) se, %g |mean|) in some "
-			     "realisation: %d of %d", vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, nr - nset, nr);
-	}
-	if (nset < nr)
-		vv_put_text(b, "caveat", "%d of %d radii did not meet the equilibrium rule in every realisation",
-			    nr - nset, nr);
+	vv_equilibrium_report(vc, b, ck, "p_mech", "radii (in some realisation)", nr - nset, nr);
 	FILE *f = vv_data_open(datadir, vc->data_name, ".csv", err);
 	if (!f)
 		return err->code;

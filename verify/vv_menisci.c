@@ -158,21 +158,10 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	int nstill = 0;
 	for (int k = 0; k < K; k++)
 		nstill += still[k] != 0;
-	{
-		char nm[96];
-		snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
-		vv_check_add(ck, nm, K - nstill, 0, 0, 1,
-			     "realisations whose h1 - h2 drifted over the last %g beyond max(%g sqrt(12) se, %g |mean|): "
-			     "%d of %d", vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, K - nstill, K);
-	}
-	if (nstill < K)
-		vv_put_text(b, "caveat", "in %d of %d realisations h1 - h2 drifts over the last %g beyond the equilibrium rule", K - nstill, K, vc->avg_window);
+	vv_equilibrium_report(vc, b, ck, "h1 - h2", "realisations", K - nstill, K);
 	vv_put_array(b, "sigma_err_k", errk, K);
 	vv_put_array(b, "h1_minus_h2_err_k", dhe, K);
 	vv_put_array(b, "h_drift_k", drift, K);
-	vv_put_text(b, "equilibrium_rule",
-		    "over the last %g of each run, |drift of h1 - h2| <= max(%g sqrt(12) se, %g |mean|)", vc->avg_window,
-		    VV_DRIFT_SE, VV_DRIFT_REL);
 	vv_put_text(b, "sigma_err_note", "per run: block-averaged se over the snapshots; over the realisations: "
 		    "se = sqrt(max(sd^2, rms se^2) / K)");
 	snprintf(b->summary, sizeof b->summary, "h1-h2 %.3f, R1 %.3f, R2 %.3f (half gaps: sigma %.4f), drift %.3f",

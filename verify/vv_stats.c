@@ -161,6 +161,20 @@ int vv_time_average(const double *t, const double *y, size_t n, double t0, doubl
 	return 0;
 }
 
+void vv_equilibrium_report(const struct vv_case *vc, struct vv_bench *b, struct vv_checks *ck, const char *what,
+			   const char *units, int nbad, int n)
+{
+	char nm[96];
+	snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
+	vv_put_text(b, "equilibrium_rule", "over the last %g of each run, |drift of %s| <= max(%g sqrt(12) se, %g |mean|)",
+		    vc->avg_window, what, VV_DRIFT_SE, VV_DRIFT_REL);
+	vv_check_add(ck, nm, nbad, 0, 0, 1, "%s whose %s drifted over the last %g beyond max(%g sqrt(12) se, %g |mean|): "
+		     "%d of %d", units, what, vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, nbad, n);
+	if (nbad)
+		vv_put_text(b, "caveat", "%d of %d %s did not meet the equilibrium rule (the drift of %s over the last %g)",
+			    nbad, n, units, what, vc->avg_window);
+}
+
 void vv_put_mean(struct vv_bench *b, const struct vv_mean *m)
 {
 	b->sigma = m->mean;
