@@ -4,7 +4,7 @@
 #   make test-sanitize   the same, built with ASan and UBSan in build/san
 #   make fuzz     libFuzzer on the case parser for FUZZ_TIME (60) seconds
 #   make verify   the paper's benchmarks, the gate, out/results.json, out/report.pdf
-#   make bench    speed figures (medians of several runs)
+#   make bench    speed figures (medians of several runs); make bench-scale: against N
 #   make deps     install missing Debian packages (called by the targets above)
 # CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS add to the build's flags; RUN='srun -n1' is put
 # before every solver run of verify and study.
@@ -201,6 +201,12 @@ study: $(STUDY_ROWS) $(O)/study/amplitude/amplitude.csv verify/study/study_tex.s
 
 bench: $(B)/mpf
 	@sh verify/bench.sh $(B)
+# the cost per particle-step against N, CHOLMOD and AMG (10^3 to 10^5 particles;
+# about 15 minutes): a table, and out/bench/scale.dat for gnuplot
+.PHONY: bench-scale
+bench-scale: $(B)/mpf
+	@mkdir -p $(O)/bench
+	@sh verify/bench_scale.sh $(B) $(O)/bench/scale.dat
 
 # --- verify (harness) ---
 # `make -j2 verify` runs every benchmark of verify/*.ini and judges them (VV_SUBSET=ci:
