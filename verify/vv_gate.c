@@ -117,6 +117,14 @@ static void regress(struct vv_gate *g, const char *sec, const struct vv_table *g
 		add_failure(g, "%s = %.6g outside the recorded %.6g +- %.3g", name, value, v, tol);
 }
 
+static const struct vv_bench *bench_named(const struct vv_bench *b, int nb, const char *name)
+{
+	for (int i = 0; i < nb; i++)
+		if (strcmp(b[i].name, name) == 0)
+			return &b[i];
+	return NULL;
+}
+
 int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, const char *subset,
 		  const struct vv_bench *b, int nb, const struct vv_checks *ck, struct vv_gate *g,
 		  struct mpf_error *err)
@@ -159,10 +167,7 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 	snprintf(buf, sizeof buf, "%s", list);
 	double smin = INFINITY, smax = -INFINITY;
 	for (char *w = strtok(buf, " \t"); w; w = strtok(NULL, " \t")) {
-		const struct vv_bench *x = NULL;
-		for (int i = 0; i < nb; i++)
-			if (strcmp(b[i].name, w) == 0)
-				x = &b[i];
+		const struct vv_bench *x = bench_named(b, nb, w);
 		char *r = g->nreason < 16 ? g->reasons[g->nreason] : NULL;
 		size_t len = sizeof g->reasons[0];
 		if (!r)
@@ -195,10 +200,7 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 		snprintf(buf, sizeof buf, "%s", clist);
 		double cmin = INFINITY, cmax = -INFINITY;
 		for (char *w = strtok(buf, " \t"); w; w = strtok(NULL, " \t")) {
-			const struct vv_bench *x = NULL;
-			for (int i = 0; i < nb; i++)
-				if (strcmp(b[i].name, w) == 0)
-					x = &b[i];
+			const struct vv_bench *x = bench_named(b, nb, w);
 			if (!x || !isfinite(x->sigma)) {
 				if (g->nconsist < 8)
 					snprintf(g->consist[g->nconsist++], sizeof g->consist[0], "%s: %s", w,
