@@ -160,6 +160,16 @@ static void test_auto(void **state)
 	assert_int_equal(precond_resolve(PRECOND_BLOCK_JACOBI, 10 * nx), PRECOND_BLOCK_JACOBI);
 }
 
+/* Under make test-sanitize, LeakSanitizer asks this before its check at exit. OpenMPI
+   (MPI_Init for hypre) leaves allocations in its dlopen'ed plugins, unloaded at
+   MPI_Finalize, so their frames have no module name and tests/lsan.supp cannot reach
+   them: this one suite skips the leak check; ASan's and UBSan's other checks stay on,
+   and every other suite keeps its leak check. */
+__attribute__((used)) int __lsan_is_turned_off(void)
+{
+	return 1;
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
