@@ -132,7 +132,7 @@ fuzz: $(B)/fuzz/fuzz_case
 	@rm -rf $(FUZZ_DIR)/root $(FUZZ_DIR)/seeds
 	@mkdir -p $(FUZZ_DIR)/root/verify $(FUZZ_DIR)/root/reference $(FUZZ_DIR)/seeds $(FUZZ_DIR)/corpus
 	@cp reference/*.ini $(FUZZ_DIR)/root/reference/
-	@cp $(FUZZ_SEEDS) $(FUZZ_DIR)/seeds/
+	@for f in $(FUZZ_SEEDS); do cp $$f $(FUZZ_DIR)/seeds/$$(echo $$f | tr / _); done  # verify/film.ini and verify/study/film.ini both
 	CASE_FUZZ_ROOT=$(FUZZ_DIR)/root $(B)/fuzz/fuzz_case -max_total_time=$(FUZZ_TIME) -timeout=10 \
 	  -max_len=8192 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=$(FUZZ_DIR)/ \
 	  $(FUZZ_DIR)/corpus $(FUZZ_DIR)/seeds
