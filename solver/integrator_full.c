@@ -37,6 +37,7 @@ struct full {
 	int *cj;
 	double *ex, *ey, *s1, *k1, *g, *d2;
 	size_t npairs;
+	int many;                   /* the surface model is the many-body one (else no surface force) */
 	double *fp, *fm, *tx, *ty;  /* force scratch of the finite-difference H v */
 };
 
@@ -55,8 +56,7 @@ static inline void pressures(const struct full *f, size_t i, double w, double ws
 	const struct sim *s = f->s;
 	double eps = (w - s->k.N0) / s->k.Cn, scale = s->k.rho0 / s->k.Ns0;
 	double p = s->c.a * (scale * ws - s->k.rho0);
-	int kclip = s->c.strain_clip && eps < 0.0, sclip = s->c.ps_clip && p > 0.0;
-	int many = strcmp(s->st->name, "manybody") == 0;
+	int kclip = s->c.strain_clip && eps < 0.0, sclip = s->c.ps_clip && p > 0.0, many = f->many;
 	f->pk[i] = kclip ? 0.0 : s->c.kappa * eps;
 	f->hk[i] = kclip ? 0.0 : s->c.kappa / s->k.Cn;
 	f->ps[i] = many && !sclip ? p : 0.0;
@@ -244,6 +244,8 @@ static int full_pairs_alloc(struct full *f, size_t npairs)
 
 static int full_alloc(struct full *f, size_t n, size_t npairs)
 {
+	/* once per step, not once per particle and force evaluation */
+	f->many = strcmp(f->s->st->name, "manybody") == 0;
 	double **a[] = { &f->X, &f->Y, &f->xn, &f->yn, &f->un, &f->vn, &f->pk, &f->ps,
 			 &f->hk, &f->hs, &f->dk, &f->ds, &f->tx, &f->ty };
 	for (size_t k = 0; k < sizeof a / sizeof a[0]; k++)
