@@ -287,7 +287,7 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	double skin = s->skin;
 	if (!st) {
 		double ts = omp_get_wtime();
-		st = nlist_refresh(&s->nl, P, fmax(s->k.re, s->k.res), skin, 0.0, &s->pb, err);
+		st = nlist_refresh(&s->nl, P, fmax(s->k.re, s->k.res), skin, &s->pb, err);
 		s->tm.search += omp_get_wtime() - ts;
 	}
 	if (!st && !full_alloc(&f, n, s->nl.start[n]))
@@ -352,7 +352,7 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		at.y = f.Y;
 		long nb = s->nl.builds;
 		double ts = omp_get_wtime();
-		st = nlist_refresh(&s->nl, &at, fmax(s->k.re, s->k.res), skin, 0.0, &s->pb, err);
+		st = nlist_refresh(&s->nl, &at, fmax(s->k.re, s->k.res), skin, &s->pb, err);
 		s->tm.search += omp_get_wtime() - ts;
 		if (!st && s->nl.builds != nb && !full_pairs_alloc(&f, s->nl.start[n]))
 			st = mpf_fail(err, MPF_ENOMEM, "full_implicit: out of memory");
@@ -461,7 +461,7 @@ int integrator_full_hessian(struct sim *s, const double *v, double *hv, int fd, 
 {
 	size_t n = s->P.n;
 	struct full f = { .s = s };
-	int st = nlist_refresh(&s->nl, &s->P, fmax(s->k.re, s->k.res), s->skin, 0.0, &s->pb, err);
+	int st = nlist_refresh(&s->nl, &s->P, fmax(s->k.re, s->k.res), s->skin, &s->pb, err);
 	if (st)
 		return st;
 	if (!full_alloc(&f, n, s->nl.start[n])) {

@@ -215,7 +215,7 @@ int nlist_build(struct nlist *nl, const struct particles *P, double rc,
 	return MPF_OK;
 }
 
-int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin, double slack,
+int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin,
 		  const struct periodic *pb, struct mpf_error *err)
 {
 	size_t n = P->n;
@@ -223,12 +223,12 @@ int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double
 		      nl->rc != rc + skin || skin <= 0.0;
 	if (!rebuild) {
 		/* the largest displacement since the build, squared */
-		double lim = 0.5 * skin - slack, d2 = 0.0;
+		double lim = 0.5 * skin, d2 = 0.0;
 		for (size_t i = 0; i < n; i++) {
 			double dx = periodic_dx(pb, P->x[i] - nl->xref[i]), dy = P->y[i] - nl->yref[i];
 			d2 = fmax(d2, dx * dx + dy * dy);
 		}
-		rebuild = lim <= 0.0 || d2 > lim * lim;
+		rebuild = d2 > lim * lim;
 	}
 	if (rebuild) {
 		int st = nlist_build(nl, P, rc + (skin > 0.0 ? skin : 0.0), pb, err);
@@ -258,7 +258,6 @@ int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double
 			nl->dy[e] = dy;
 			nl->r[e] = sqrt(dx * dx + dy * dy);
 		}
-	nl->refreshes++;
 	return MPF_OK;
 }
 

@@ -32,7 +32,7 @@ struct nlist {
 	double *xref, *yref;
 	size_t nref;
 	double skin;
-	long builds, refreshes;
+	long builds;
 };
 
 void nlist_init(struct nlist *nl);
@@ -43,11 +43,11 @@ int nlist_build(struct nlist *nl, const struct particles *P, double rc,
 		const struct periodic *pb, struct mpf_error *err);
 
 /* A Verlet list: all pairs with r_ij < rc + skin, rebuilt only when some particle has
-   moved more than skin / 2 - slack since the last build (so that no pair can have come
-   within rc unseen, with room for a further move of slack); otherwise only the
-   separations are recomputed at the current positions. Entries then include pairs
-   with r >= rc: every user applies its own cut-off (the kernels vanish there). */
-int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin, double slack,
+   moved more than skin / 2 since the last build (so that no pair can have come within
+   rc unseen); otherwise only the separations are recomputed at the current positions.
+   Entries then include pairs with r >= rc: every user applies its own cut-off (the
+   kernels vanish there). skin 0: a plain list, built every call. */
+int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin,
 		  const struct periodic *pb, struct mpf_error *err);
 
 /* The same list by brute force over all pairs, O(n^2): the reference for tests. */

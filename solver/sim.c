@@ -145,7 +145,7 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 int sim_refresh(struct sim *s, struct mpf_error *err)
 {
 	double rc = fmax(s->k.re, s->k.res), t0 = omp_get_wtime();
-	int st = nlist_refresh(&s->nl, &s->P, rc, s->skin, 0.0, &s->pb, err);
+	int st = nlist_refresh(&s->nl, &s->P, rc, s->skin, &s->pb, err);
 	s->tm.search += omp_get_wtime() - t0;
 	if (st)
 		return st;
