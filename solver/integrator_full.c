@@ -323,6 +323,18 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	   inexact Newton steps, whose forcing terms lie far above that */
 	struct linop J = { 2 * n, jacobian_apply, NULL, &f, 1e-8 };
 	if (s->precond == PRECOND_WOODBURY || s->precond == PRECOND_WOODBURY_AMG) {
+		/* A new factor every step. Keeping an older one (the exact inverse of an older
+		   Gauss-Newton part, still SPD; refactor_iterations of the symplectic step) was
+		   measured and rejected (2026-12-17, 300 steps of the R = 0.3 drop and 150 of
+		   the rise, interleaved, one thread): the drop's CR iterations per step went
+		   from 9.7 to 18.6 / 24.3 / 31.0 (refactor after 15 / 25 / 40), its us per
+		   particle-step from 21.4 to 17.4 / 22.9 / 22.4 (medians of 3): 20% at best;
+		   the rise's from 26.4-27.1 (9.4 iterations) to 25.6-27.5 / 30.3-31.6 /
+		   30.9 (12 / 15 / 20): no gain. Worse, at the same newton_tol it is less
+		   accurate: 100 steps of a small drop with one factor throughout ended
+		   4.0e-5 l0 from the run with a factor every step, which itself lay 3.9e-7 l0
+		   from a run at newton_tol / 100. The residual it leaves sits in the soft
+		   (divergence-free) modes, where |du| = |R| / (m/dt). */
 		if ((st = woodbury_setup(s, err))) {
 			full_free(&f);
 			return st;
