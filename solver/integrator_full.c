@@ -10,10 +10,19 @@
    as MODEL.md pins. Measured: evaluating A_d at each Newton iterate instead (J then
    lacks the geometric derivative of the stiff bulk-viscous term, lambda V |c'| |u| dt
    ~ m/dt) stalls Newton at a relative residual of 3e-2, and adding that derivative
-   makes J nonsymmetric (no CR). The price of holding A_d: its central pair forces act
-   along the predicted directions while the particles sit at x, so angular momentum
-   is not conserved (a small strained drop: |L| drifted to 3e-4 of m N R^2 rate in
-   300 steps). J is symmetric but indefinite
+   makes J nonsymmetric (no CR). Angular momentum: with x_new = x_n + dt u_new,
+   L_new - L_n = sum m x_n x (u_new - u_n) = dt sum x_n x F exactly, and a central
+   pair force taken along the directions at positions y gives sum y x F = 0, so
+     L_new - L_n = -dt^2 [ sum u_new x F_c + sum u_n x F_d ]
+   (F_c at x_new, F_d of A_d at the predicted x_n + dt u_n). Backward Euler itself
+   does not conserve L: its first term is there wherever A_d is held, and only an
+   integrator that takes the forces at x_n (symplectic Euler: exact) or at the midpoint
+   removes it. Holding A_d at x_n instead (its term then zero by construction) was
+   measured and rejected (2026-12-17, R = 0.1 drop, strain rate 1, translating at
+   (0.3, 0.1), jitter 0.01 l0, 300 steps): max |L - L0| 1.26e-5 against 9.1e-7 at
+   the predicted positions, and 15% less dissipated (3.70e-3 against 4.37e-3): its
+   discrete divergence lags the motion by dt u. (The earlier note: a small strained
+   drop drifted to 3e-4 of m N R^2 rate in 300 steps.) J is symmetric but indefinite
    where the surface pulls: conjugate residual, preconditioned by the Woodbury
    inverse of the Gauss-Newton part (m/dt) I + B^T V (lambda + kappa dt) B, SPD. */
 #include <math.h>
