@@ -197,6 +197,12 @@ else
 	note fig8_menisci "no capillary-rise snapshot with surface particles in $O/runs"
 fi
 
+if [ -s "$O/data/capillary_rise_history.csv" ]; then
+	plot rise_history "hist='$O/data/capillary_rise_history.csv'"
+else
+	note rise_history "no data/capillary_rise_history.csv in $O (the judge writes it)"
+fi
+
 # the study's sections (issue 10): report-values writes their data only when
 # out/study/methods.csv has the rows
 for n in fail_bulk fail_area fail_momentum fail_dt fail_kernel speed_resolution speed_accuracy; do

@@ -196,6 +196,10 @@ void write_plot_data(struct ctx *c)
 			gp_num(f, name, ch[k]);
 		}
 		gp_num(f, "dh", jnum(jkey(r, "h1_minus_h2")));
+		/* the history figure: the creep rate over the second half, the averaging window */
+		gp_num(f, "rate", jnum(jkey(r, "h_rate_second_half")));
+		gp_num(f, "avg_window", jnum(jkey(r, "avg_window")));
+		gp_num(f, "dh_paper", jnum(jkey(r, "paper_h1_minus_h2")));
 		fclose(f);
 	}
 }

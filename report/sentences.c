@@ -60,7 +60,19 @@ void write_sentences(FILE *f, struct ctx *c)
 	macro_end(f);
 
 	macro_begin(f, "RiseSentence");
-	fputs("At equilibrium our $h_1 - h_2 = $ ", f);
+	int settled = jbool(jkey(jkey(jkey(c->res, "checks"), "capillary_rise.equilibrium"), "pass"));
+	double rate = jnum(jkey(r, "h_rate_second_half"));
+	if (settled > 0)
+		fputs("At equilibrium (the rule of the equilibrium check) our $h_1 - h_2 = $ ", f);
+	else {
+		fputs("Not at equilibrium by the rule of the equilibrium check", f);
+		if (isfinite(rate)) {
+			fputs(" ($h_1 - h_2$ still rose by ", f);
+			tex_num(f, rate, 2);
+			fputs("~m/s over the second half of the run, Fig.~\\ref{fig:rise-history})", f);
+		}
+		fputs(", averaged over the window our $h_1 - h_2 = $ ", f);
+	}
 	tex_num(f, jnum(jkey(r, "h1_minus_h2")), 3);
 	fputs("~m with $R_1 = $ ", f);
 	tex_num(f, jnum_any(r, (const char *const[]){"r1", "R1", "circle1_r", NULL}), 3);

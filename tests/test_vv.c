@@ -213,6 +213,96 @@ static void test_case_runs(void **state)
 	assert_int_not_equal(vv_case_load(&vc, path, "most", &err), MPF_OK);
 }
 
+/* The capillary-rise judge on synthetic snapshots: two circular menisci (R1 = 0.06 in
+   the inner gap, R2 = 0.3 in the outer one, their apices h1 and h2) with
+   h1 - h2 = 0.4 + 0.02 t. Over the window [5, 6] the judge must find Eq. (14)'s sigma
+   at the window's mean h1 - h2, the equilibrium rule must see the rise, the rate over
+   the second half of the run must be 0.02, and the history file must hold every
+   snapshot. */
+static void write_menisci_snap(const char *dir, int k, double t, double h1, double h2)
+{
+	char path[600];
+	snprintf(path, sizeof path, "%s/snap_%06d.vtk", dir, k);
+	FILE *f = fopen(path, "w");
+	assert_non_null(f);
+	double pts[400][2];
+	int n = 0;
+	for (int i = 0; i <= 10; i++) {  /* inner gap 0.035 .. 0.155, points 0.07 .. 0.13 */
+		double x = 0.07 + 0.006 * i, dx = x - 0.1;
+		pts[n][0] = x;
+		pts[n++][1] = h1 + 0.06 - sqrt(0.06 * 0.06 - dx * dx);
+	}
+	for (int i = 0; i <= 40; i++) {  /* outer gap 0.195 .. 0.795, points 0.3 .. 0.7 */
+		double x = 0.3 + 0.01 * i, dx = x - 0.5;
+		pts[n][0] = x;
+		pts[n++][1] = h2 + 0.3 - sqrt(0.3 * 0.3 - dx * dx);
+	}
+	fprintf(f, "# vtk DataFile Version 3.0\nmpf snapshot t=%.6f step=%d case=rise\nASCII\nDATASET POLYDATA\n"
+		"POINTS %d double\n", t, k, n);
+	for (int i = 0; i < n; i++)
+		fprintf(f, "%.12g %.12g 0\n", pts[i][0], pts[i][1]);
+	fprintf(f, "POINT_DATA %d\nSCALARS type int 1\nLOOKUP_TABLE default\n", n);
+	for (int i = 0; i < n; i++)
+		fputs("0\n", f);
+	fputs("SCALARS surface int 1\nLOOKUP_TABLE default\n", f);
+	for (int i = 0; i < n; i++)
+		fputs("1\n", f);
+	fclose(f);
+}
+
+static void test_menisci_rate(void **state)
+{
+	(void)state;
+	const char *path = tmp_write("rise.ini", TABLE1 "fluid_rect = 0 0 0.8 0.6\ngravity = 0 -1\nt_end = 6\n\n"
+				     "[verify]\nmethod = menisci\nrealisations = 1\ninner_gap = 0.035 0.155\n"
+				     "outer_gap = 0.195 0.795\nwall_margin = 0.032\navg_window = 1.0\n");
+	struct vv_case vc;
+	struct mpf_error err = { 0 };
+	assert_int_equal(vv_case_load(&vc, path, "full", &err), MPF_OK);
+	char dir[512], data[512];
+	snprintf(dir, sizeof dir, "%s/run", tmp_dir());
+	snprintf(data, sizeof data, "%s/data", tmp_dir());
+	assert_int_equal(vv_mkdirs(dir), 0);
+	assert_int_equal(vv_mkdirs(data), 0);
+	for (int k = 1; k <= 120; k++) {
+		double t = 0.05 * k, h2 = 0.45 - 0.004 * t;
+		write_menisci_snap(dir, k, t, h2 + 0.4 + 0.02 * t, h2);
+	}
+	struct vv_run run = { .ok = 1, .found = 1 };
+	snprintf(run.dir, sizeof run.dir, "%s", dir);
+	snprintf(run.variant, sizeof run.variant, "s1");
+	struct vv_bench b = { .run_sigma = calloc(1, sizeof(double)) };
+	assert_non_null(b.run_sigma);
+	struct vv_checks ck = { 0 };
+	assert_int_equal(vv_judge_menisci(&vc, &run, 1, data, &b, &ck, &err), MPF_OK);
+	double rho = 1.0, dh = 0.4 + 0.02 * 5.5, sigma = rho * 1.0 * dh / (1.0 / 0.06 - 1.0 / 0.3);
+	const struct vv_item *rate = vv_get(&b, "h_rate_second_half"), *h = vv_get(&b, "h1_minus_h2");
+	assert_non_null(rate);
+	assert_non_null(h);
+	print_message("  synthetic rise: sigma %.6f (Eq. 14: %.6f), h1 - h2 %.6f, rate %.6f\n", b.sigma, sigma, h->v, rate->v);
+	assert_true(fabs(rate->v - 0.02) < 1e-6);
+	assert_true(fabs(h->v - dh) < 1e-6);
+	assert_true(fabs(b.sigma - sigma) < 1e-3 * sigma);
+	int seen = 0;
+	for (size_t i = 0; i < ck.n; i++)
+		if (strstr(ck.c[i].name, "equilibrium")) {
+			seen = 1;
+			assert_false(ck.c[i].pass);
+		}
+	assert_true(seen);
+	char hist[600], line[256];
+	snprintf(hist, sizeof hist, "%s/rise_history.csv", data);
+	FILE *f = fopen(hist, "r");
+	assert_non_null(f);
+	int rows = 0;
+	while (fgets(line, sizeof line, f))
+		rows += line[0] == 's';
+	fclose(f);
+	assert_int_equal(rows, 120);
+	vv_bench_free(&b);
+	free(ck.c);
+}
+
 /* Regression: within tolerance passes, outside or unrecorded fails; a passing check
    recorded as "pass" must keep passing. Reproduction: band and ratio. */
 static void test_gate(void **state)
@@ -403,6 +493,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_case_runs, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_gate, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_row, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_menisci_rate, tmp_setup, tmp_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

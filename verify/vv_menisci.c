@@ -57,9 +57,17 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	double dh[VV_MAX_REAL], r1[VV_MAX_REAL], r2[VV_MAX_REAL], errk[VV_MAX_REAL], dhc[VV_MAX_REAL];
 	double drift[VV_MAX_REAL], nsnap[VV_MAX_REAL], still[VV_MAX_REAL], dhe[VV_MAX_REAL];
 	int K = 0, st = MPF_OK;
-	FILE *f = vv_data_open(datadir, vc->data_name, "_menisci.csv", err), *pts = NULL;
+	double rate[VV_MAX_REAL];
+	FILE *f = vv_data_open(datadir, vc->data_name, "_menisci.csv", err), *pts = NULL, *hist;
 	if (!f)
 		return err->code;
+	if (!(hist = vv_data_open(datadir, vc->data_name, "_history.csv", err))) {
+		fclose(f);
+		return err->code;
+	}
+	fprintf(hist, "# %s: the circle fits of every snapshot of every realisation (the averages use those "
+		"of the last %g only);\n# h1_minus_h2 from the apices, centre_diff from the surface heights at mid-gap\n"
+		"run,t,h1_minus_h2,centre_diff,r1,r2,sigma\n", vc->name, vc->avg_window);
 	fprintf(f, "# %s: circle fits to the menisci (1: inner gap, 2: outer gap) in the snapshots of the last %g;\n"
 		"# apex = lowest point of the circle, centre = surface height at mid-gap\n"
 		"run,t,h1,h2,r1,r2,xc1,yc1,xc2,yc2,h1_centre,h2_centre,sigma\n", vc->name, vc->avg_window);
@@ -73,7 +81,10 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		if ((st = data_snap_list(r->dir, &paths, &np, err)))
 			break;
 		double sg[1024], hh[1024], a1[1024], a2[1024], hc[1024], ts[1024];
-		size_t m = 0;
+		/* the rate of h1 - h2 over the second half of the run (all its snapshots): the
+		   slow creep that the averaging window alone cannot tell from noise */
+		double sx = 0, sy = 0, sxx = 0, sxy = 0;
+		size_t m = 0, nr = 0;
 		for (size_t k = 0; k < np && !st; k++) {
 			struct data_snap s;
 			if ((st = data_snap_read(paths[k], &s, err)))
@@ -81,7 +92,23 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			const double *type = data_snap_field(&s, "type", 1), *surf = data_snap_field(&s, "surface", 1);
 			if (!type || !surf)
 				st = mpf_fail(err, MPF_EIO, "%s: no 'type' or 'surface' field", paths[k]);
-			else if (s.t >= vc->t_end - vc->avg_window - 1e-9 && m < 1024) {
+			else if (s.t < vc->t_end - vc->avg_window - 1e-9 || m >= 1024) {
+				struct meniscus m1, m2;
+				meniscus_fit(&s, type, surf, vc->inner_gap, vc->wall_margin, c->l0, &m1, NULL, 1);
+				meniscus_fit(&s, type, surf, vc->outer_gap, vc->wall_margin, c->l0, &m2, NULL, 2);
+				int ok = !m1.st && !m2.st;
+				double h = ok ? m1.apex - m2.apex : NAN;
+				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t, h, m1.centre - m2.centre,
+					ok ? m1.fc.r : NAN, ok ? m2.fc.r : NAN,
+					ok ? rho * g * h / (1.0 / m1.fc.r - 1.0 / m2.fc.r) : NAN);
+				if (ok && s.t >= 0.5 * vc->t_end - 1e-9) {
+					sx += s.t;
+					sy += h;
+					sxx += s.t * s.t;
+					sxy += s.t * h;
+					nr++;
+				}
+			} else {
 				struct meniscus m1, m2;
 				int last = k + 1 == np && K == 0;
 				if (last && !(pts = vv_data_open(datadir, vc->data_name, "_surface.csv", err)))
@@ -105,6 +132,17 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 					a2[m] = m2.fc.r;
 					hc[m++] = m1.centre - m2.centre;
 				}
+				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t,
+					m1.st || m2.st ? NAN : m1.apex - m2.apex, m1.centre - m2.centre,
+					m1.st || m2.st ? NAN : m1.fc.r, m1.st || m2.st ? NAN : m2.fc.r, sig);
+				if (!m1.st && !m2.st) {
+					double h = m1.apex - m2.apex;
+					sx += s.t;
+					sy += h;
+					sxx += s.t * s.t;
+					sxy += s.t * h;
+					nr++;
+				}
 				fprintf(f, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t,
 					m1.apex, m2.apex, m1.st ? NAN : m1.fc.r, m2.st ? NAN : m2.fc.r,
 					m1.st ? NAN : m1.fc.xc, m1.st ? NAN : m1.fc.yc, m2.st ? NAN : m2.fc.xc,
@@ -115,6 +153,8 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		for (size_t k = 0; k < np; k++)
 			free(paths[k]);
 		free(paths);
+		double den = (double)nr * sxx - sx * sx;
+		rate[K] = nr >= 3 && den > 0 ? ((double)nr * sxy - sx * sy) / den : NAN;
 		struct vv_tavg as, ah;
 		if (!st && m >= 3 && !vv_time_average(ts, sg, m, -INFINITY, INFINITY, &as) &&
 		    !vv_time_average(ts, hh, m, -INFINITY, INFINITY, &ah)) {
@@ -135,6 +175,7 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		nsnap[K++] = (double)m;
 	}
 	fclose(f);
+	fclose(hist);
 	if (st)
 		return st;
 	b->nk = K;
@@ -162,10 +203,16 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	vv_put_array(b, "sigma_err_k", errk, K);
 	vv_put_array(b, "h1_minus_h2_err_k", dhe, K);
 	vv_put_array(b, "h_drift_k", drift, K);
+	vv_put(b, "h_rate_second_half", vv_mean(rate, K, NULL));
+	vv_put(b, "avg_window", vc->avg_window);
+	vv_put_array(b, "h_rate_second_half_k", rate, K);
+	vv_put_text(b, "h_rate_note", "least-squares slope of h1 - h2 (apices) against t over the snapshots of "
+		    "the second half of the run [m/s]; every snapshot's fit is in data/<name>_history.csv");
 	vv_put_text(b, "sigma_err_note", "per run: block-averaged se over the snapshots; over the realisations: "
 		    "se = sqrt(max(sd^2, rms se^2) / K)");
-	snprintf(b->summary, sizeof b->summary, "h1-h2 %.3f, R1 %.3f, R2 %.3f (half gaps: sigma %.4f), drift %.3f",
-		 d, R1, R2, rho * g * d / (1.0 / w1 - 1.0 / w2), vv_mean(drift, K, NULL));
+	snprintf(b->summary, sizeof b->summary,
+		 "h1-h2 %.3f, R1 %.3f, R2 %.3f (half gaps: sigma %.4f), drift %.3f, rate over the second half %.4f /s",
+		 d, R1, R2, rho * g * d / (1.0 / w1 - 1.0 / w2), vv_mean(drift, K, NULL), vv_mean(rate, K, NULL));
 	return MPF_OK;
 }
 
