@@ -111,6 +111,12 @@ static void rise_item(FILE *f, const struct ctx *c)
 	tex_num(f, jnum(jkey(r, "h1_minus_h2_spread")), 2);
 	fprintf(f, ") against the paper's %g~m", pdh);
 	against(f, dh, pdh);
+	double rate = jnum(jkey(r, "h_rate_second_half"));
+	if (jbool(jkey(jkey(jkey(c->res, "checks"), "capillary_rise.equilibrium"), "pass")) == 0 && isfinite(rate)) {
+		fputs(", but not settled: it still rose by ", f);
+		tex_num(f, rate, 2);
+		fputs("~m/s over the second half of the run, so this match depends on when the run stops", f);
+	}
 	fputs("; with the half-gap radii of complete wetting Eq.~(14) gives $\\sigma_\\mathrm{half\\,gaps} = $ ", f);
 	tex_num(f, shg, 3);
 	fprintf(f, "~N/m (the paper's $\\sigma = %g$ rests on $R_1 = %g$, $R_2 = %g$~m)", c->paper[B_RISE], pr1, pr2);
