@@ -246,11 +246,12 @@ double woodbury_inner_iterations(const struct woodbury *w)
 	return w && w->amg && w->solves ? (double)w->inner / w->solves : 0.0;
 }
 
-int precond_resolve(int preconditioner, size_t nf)
+int precond_resolve(int preconditioner, size_t nf, int full)
 {
 	if (preconditioner != PRECOND_AUTO)
 		return preconditioner;
-	return nf < PRECOND_AUTO_CROSSOVER ? PRECOND_WOODBURY : PRECOND_WOODBURY_AMG;
+	return nf < (full ? PRECOND_AUTO_CROSSOVER_FULL : PRECOND_AUTO_CROSSOVER) ? PRECOND_WOODBURY
+										     : PRECOND_WOODBURY_AMG;
 }
 
 const char *precond_name(int preconditioner)

@@ -46,9 +46,21 @@ double woodbury_inner_iterations(const struct woodbury *w);
      N = 997: 4.75 / 15.3   2997: 6.65 / 18.9   10005: 12.4 / 21.6
      30001: 26.6 / 26.7   100025: 49.9 / 29.2
    CHOLMOD grows like N^0.5 per particle (the N^1.5 factorisation), AMG by 1.4
-   per decade (its CG iterations per S^-1 go from 30 to 45); they meet at 3.0e4. */
+   per decade (its CG iterations per S^-1 go from 30 to 45); they meet at 3.0e4.
+   That is the symplectic step's crossover (4 applications of S^-1 per step). The
+   full-implicit step applies S^-1 about 20 times per step (10 CR iterations), each
+   an inner CG under AMG but two triangular solves under CHOLMOD; the same script
+   (2026-12-17, medians of 3 up to 10^4, one run at 3e4 and 10^5, the 10^5 pair
+   beside another solver run):
+     N = 997: 18.2 / 77.7   2997: 27.6 / 121   10005: 37.2 / 160
+     30001: 88.3 / 191   100025: 122 / 194
+   No crossover up to 10^5. The ratio AMG / CHOLMOD fell from 2.16 to 1.59 over the
+   last half decade; continued (0.255 in log10 per decade) it reaches 1 near 6e5,
+   an extrapolation, not a measurement: PRECOND_AUTO_CROSSOVER_FULL. */
 #define PRECOND_AUTO_CROSSOVER 30000
-int precond_resolve(int preconditioner, size_t nf);
+#define PRECOND_AUTO_CROSSOVER_FULL 600000
+/* full: the case runs the full-implicit step */
+int precond_resolve(int preconditioner, size_t nf, int full);
 const char *precond_name(int preconditioner);
 
 #endif

@@ -149,15 +149,20 @@ static void test_amg_thread_independent(void **state)
 	free(out[1]);
 }
 
-/* `auto` takes CHOLMOD below the crossover and AMG from it on; the others pass. */
+/* `auto` takes CHOLMOD below the crossover and AMG from it on, the symplectic step's
+   crossover or the full-implicit step's; the others pass. */
 static void test_auto(void **state)
 {
 	(void)state;
-	size_t nx = PRECOND_AUTO_CROSSOVER;
-	assert_int_equal(precond_resolve(PRECOND_AUTO, nx - 1), PRECOND_WOODBURY);
-	assert_int_equal(precond_resolve(PRECOND_AUTO, nx), PRECOND_WOODBURY_AMG);
-	assert_int_equal(precond_resolve(PRECOND_WOODBURY, 10 * nx), PRECOND_WOODBURY);
-	assert_int_equal(precond_resolve(PRECOND_BLOCK_JACOBI, 10 * nx), PRECOND_BLOCK_JACOBI);
+	size_t nx = PRECOND_AUTO_CROSSOVER, nf = PRECOND_AUTO_CROSSOVER_FULL;
+	assert_true(nf > nx);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nx - 1, 0), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nx, 0), PRECOND_WOODBURY_AMG);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nx, 1), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nf - 1, 1), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nf, 1), PRECOND_WOODBURY_AMG);
+	assert_int_equal(precond_resolve(PRECOND_WOODBURY, 10 * nf, 1), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_BLOCK_JACOBI, 10 * nx, 0), PRECOND_BLOCK_JACOBI);
 }
 
 /* Under make test-sanitize, LeakSanitizer asks this before its check at exit. OpenMPI
