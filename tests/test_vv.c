@@ -181,6 +181,7 @@ static void test_case_runs(void **state)
 	const char *path = tmp_write("good.ini", case_text("method = laplace\nrealisations = 2\nperturb = 1e-9\n"
 							   "avg_window = 1\n"
 							   "radii = 0.1 0.2 0.3\nci_radii = 0.1 0.2\nci_t_end = 1.5\n"
+							   "ci_snapshot_every = 0.05\n"
 							   "variant = moving translate=0.3,0.1\n"));
 	struct vv_case vc;
 	struct mpf_error err = { 0 };
@@ -210,6 +211,8 @@ static void test_case_runs(void **state)
 	assert_int_equal(n, 2 * 2 + 1);
 	assert_string_equal(runs[3].variant, "R0.2_s2_t1.5");
 	assert_string_equal(runs[3].sets[3], "t_end=1.5");
+	assert_string_equal(runs[3].sets[4], "snapshot_every=0.05");
+	assert_int_equal(runs[3].nsets, 5);
 	assert_int_not_equal(vv_case_load(&vc, path, "most", &err), MPF_OK);
 }
 

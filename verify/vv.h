@@ -45,6 +45,7 @@ struct vv_case {
 	double radii[VV_MAX_RADII];    /* disk radii (fluid_disk = cx cy R); none: one run */
 	int nradii;
 	double t_end;                  /* of the runs (default: the case's t_end) */
+	double snapshot_every;         /* of the runs (default: the case's snapshot_every) */
 	double fit_t0, fit_t1;         /* oscillation: fit window */
 	double avg_window;             /* static benchmarks: average over the last avg_window */
 	double inner_gap[2], outer_gap[2], wall_margin;  /* menisci */
@@ -58,7 +59,7 @@ struct vv_run {
 	char variant[96], dir[640];
 	double radius;                 /* NAN when the case has no radii */
 	int seed, extra;               /* extra: 1 + index of the variant, 0 for a realisation */
-	char sets[VV_MAX_SETS + 4][160];
+	char sets[VV_MAX_SETS + 5][160];  /* run_sets: up to 5, then the variant's */
 	int nsets;
 	int found, ok;                 /* run.json read; status ok and t reached t_end */
 	double wall_s, t;

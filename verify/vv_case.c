@@ -33,6 +33,7 @@ static const struct vkey vkeys[] = {
 	{ "perturb", T_NUM, F(perturb), 0, 0.5, "perturbation of the initial sites, units of l0" },
 	{ "radii", T_RADII, F(radii), 1e-6, 1e3, "disk radii, one run set each (fluid_disk = cx cy R)" },
 	{ "t_end", T_NUM, F(t_end), 1e-9, 1e9, "end time of the runs (default: the case's)" },
+	{ "snapshot_every", T_NUM, F(snapshot_every), 0, 1e9, "snapshot interval of the runs (default: the case's)" },
 	{ "fit_t0", T_NUM, F(fit_t0), 0, 1e9, "start of the fit window" },
 	{ "fit_t1", T_NUM, F(fit_t1), 0, 1e9, "end of the fit window" },
 	{ "avg_window", T_NUM, F(avg_window), 1e-9, 1e9, "length of the time average" },
@@ -206,6 +207,7 @@ int vv_case_load(struct vv_case *vc, const char *path, const char *subset, struc
 		return st;
 	vc->realisations = 1;
 	vc->t_end = vc->c.t_end;
+	vc->snapshot_every = vc->c.snapshot_every;
 	struct vctx x = { .vc = vc };
 	unsigned char given[NVKEYS];
 	for (x.pass = 0; x.pass <= (strcmp(subset, "ci") == 0); x.pass++) {
@@ -271,6 +273,8 @@ static void run_sets(struct vv_run *r, const struct vv_case *vc, double radius, 
 			 num(b, vc->c.fluid_disk.v[0][1]), num(c, radius));
 	if (vc->t_end != vc->c.t_end)
 		snprintf(r->sets[r->nsets++], 160, "t_end=%s", num(a, vc->t_end));
+	if (vc->snapshot_every != vc->c.snapshot_every)
+		snprintf(r->sets[r->nsets++], 160, "snapshot_every=%s", num(a, vc->snapshot_every));
 }
 
 int vv_case_runs(const struct vv_case *vc, const char *root, struct vv_run *runs, int *nruns,
