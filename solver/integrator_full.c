@@ -365,6 +365,11 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		full_free(&f);
 		return mpf_fail(err, MPF_ENOMEM, "full_implicit: out of memory");
 	}
+	/* Newton starts from u_n. Measured and not adopted (2026-12-17, R = 0.3 drop, 100
+	   steps, beside another run): the extrapolation 2 u_n - u_n-1 cut the CR iterations
+	   per step from 10.3 to 9.4 but not the Newton iterations (4.0 force evaluations per
+	   step either way), 77.4 against 72.9 ms per step: 6%, for a change of every
+	   trajectory (and so of every recorded sigma's realisations). */
 	for (size_t i = 0; i < n; i++) {
 		U[i] = i < nf ? f.un[i] : 0.0;
 		U[n + i] = i < nf ? f.vn[i] : 0.0;
