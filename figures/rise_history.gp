@@ -17,7 +17,7 @@ set yrange [0 : *]
 set offsets 0, 0, graph 0.18, 0
 if (have_avg_window) {
     set object 1 rect from tmax - avg_window, graph 0 to tmax, graph 1 fc rgb '#eeeeee' fs solid noborder behind
-    set label 1 'window' at tmax - 0.5*avg_window, graph 0.06 center tc rgb '#666666'
+    set label 1 'averaging window' at tmax - avg_window, graph 0.06 right offset -0.5,0 tc rgb '#666666'
 }
 sel(r) = (strcol('run') eq r) ? column('h1_minus_h2') : NaN
 cmd = "plot hist using 't':(sel('s1')) with lines lw 1.2 lc rgb C[1] title 'realisation 1'"
