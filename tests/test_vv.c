@@ -333,6 +333,22 @@ static void test_gate(void **state)
 	assert_true(r.reproduction_pass);
 	assert_string_equal(r.verdict, "REPRODUCED");
 
+	/* a pooled check is held to its recorded value only when every recorded benchmark was
+	   judged: with b judged alone, all.pool = 5 (recorded 1 +- 0.5) does not count */
+	struct vv_table *gp = calloc(1, sizeof *gp);
+	assert_int_equal(vv_table_load(gp, tmp_write("gatep.ini", "[regression]\nk_sd = 4\n[reproduction]\n"
+						     "benchmarks = a b\n[expected.ci]\na.sigma = 0.040 0.002\n"
+						     "b.sigma = 0.045 0.001\nall.pool = 1 0.5\n"), &err), MPF_OK);
+	struct vv_checks cp = { 0 };
+	vv_check_add(&cp, "all.pool", 5.0, 0, 10.0, 1, "pooled");
+	assert_int_equal(vv_gate_apply(gp, paper, "ci", b + 1, 1, &cp, &r, &err), MPF_OK);
+	assert_true(r.regression_pass);
+	assert_int_equal(vv_gate_apply(gp, paper, "ci", b, 2, &cp, &r, &err), MPF_OK);
+	assert_false(r.regression_pass);
+	assert_non_null(strstr(r.failures[0], "all.pool = 5 outside"));
+	free(cp.c);
+	free(gp);
+
 	b[1].sigma = 0.0475;  /* outside 0.045 +- 0.001, still in the band */
 	ck.c[0].pass = 0;
 	vv_check_add(&ck, "b.k2", 3.0, 0, 1.0, 1, "new");

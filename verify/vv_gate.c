@@ -136,8 +136,22 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 		snprintf(name, sizeof name, "%s.sigma", b[i].name);
 		regress(g, sec, gate, name, b[i].sigma, 1);
 	}
+	/* A pooled check (all.*) was recorded over every benchmark of the section: compare it
+	   only when each benchmark with a recorded sigma was judged in this run, so that
+	   `make verify-<case>` is not failed by a pool of one case. */
+	int whole = 1;
+	for (int e = 0; e < gate->n; e++) {
+		size_t l = strlen(gate->key[e]);
+		if (strcmp(gate->sec[e], sec) || l < 7 || strcmp(gate->key[e] + l - 6, ".sigma"))
+			continue;
+		int seen = 0;
+		for (int i = 0; i < nb; i++)
+			seen |= strlen(b[i].name) == l - 6 && strncmp(gate->key[e], b[i].name, l - 6) == 0;
+		whole &= seen;
+	}
 	for (size_t i = 0; i < ck->n; i++)
-		regress(g, sec, gate, ck->c[i].name, ck->c[i].value, ck->c[i].pass);
+		if (whole || strncmp(ck->c[i].name, "all.", 4) != 0)
+			regress(g, sec, gate, ck->c[i].name, ck->c[i].value, ck->c[i].pass);
 	/* a recorded value of a judged benchmark that nothing produced any more */
 	for (int e = 0; e < gate->n; e++) {
 		if (strcmp(gate->sec[e], sec))
