@@ -83,7 +83,7 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		double sg[1024], hh[1024], a1[1024], a2[1024], hc[1024], ts[1024];
 		/* the rate of h1 - h2 over the second half of the run (all its snapshots): the
 		   slow creep that the averaging window alone cannot tell from noise */
-		double sx = 0, sy = 0, sxx = 0, sxy = 0;
+		double tr[1024], hr[1024];
 		size_t m = 0, nr = 0;
 		for (size_t k = 0; k < np && !st; k++) {
 			struct data_snap s;
@@ -92,69 +92,52 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			const double *type = data_snap_field(&s, "type", 1), *surf = data_snap_field(&s, "surface", 1);
 			if (!type || !surf)
 				st = mpf_fail(err, MPF_EIO, "%s: no 'type' or 'surface' field", paths[k]);
-			else if (s.t < vc->t_end - vc->avg_window - 1e-9 || m >= 1024) {
-				struct meniscus m1, m2;
-				meniscus_fit(&s, type, surf, vc->inner_gap, vc->wall_margin, c->l0, &m1, NULL, 1);
-				meniscus_fit(&s, type, surf, vc->outer_gap, vc->wall_margin, c->l0, &m2, NULL, 2);
-				int ok = !m1.st && !m2.st;
-				double h = ok ? m1.apex - m2.apex : NAN;
-				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t, h, m1.centre - m2.centre,
-					ok ? m1.fc.r : NAN, ok ? m2.fc.r : NAN,
-					ok ? rho * g * h / (1.0 / m1.fc.r - 1.0 / m2.fc.r) : NAN);
-				if (ok && s.t >= 0.5 * vc->t_end - 1e-9) {
-					sx += s.t;
-					sy += h;
-					sxx += s.t * s.t;
-					sxy += s.t * h;
-					nr++;
-				}
-			} else {
-				struct meniscus m1, m2;
-				int last = k + 1 == np && K == 0;
-				if (last && !(pts = vv_data_open(datadir, vc->data_name, "_surface.csv", err)))
+			else {
+				int inwin = s.t >= vc->t_end - vc->avg_window - 1e-9 && m < 1024;
+				if (inwin && k + 1 == np && K == 0 &&
+				    !(pts = vv_data_open(datadir, vc->data_name, "_surface.csv", err)))
 					st = err->code;
 				if (pts)
 					fprintf(pts, "# %s, %s, t = %g: the surface particles each circle was fitted to\n"
 						"gap,x,y\n", vc->name, r->variant, s.t);
+				struct meniscus m1, m2;
 				meniscus_fit(&s, type, surf, vc->inner_gap, vc->wall_margin, c->l0, &m1, pts, 1);
 				meniscus_fit(&s, type, surf, vc->outer_gap, vc->wall_margin, c->l0, &m2, pts, 2);
 				if (pts) {
 					fclose(pts);
 					pts = NULL;
 				}
-				double sig = NAN;
-				if (!m1.st && !m2.st) {
-					sig = rho * g * (m1.apex - m2.apex) / (1.0 / m1.fc.r - 1.0 / m2.fc.r);
-					ts[m] = s.t;
-					sg[m] = sig;
-					hh[m] = m1.apex - m2.apex;
-					a1[m] = m1.fc.r;
-					a2[m] = m2.fc.r;
-					hc[m++] = m1.centre - m2.centre;
+				int ok = !m1.st && !m2.st;
+				double h = ok ? m1.apex - m2.apex : NAN;
+				double sig = ok ? rho * g * h / (1.0 / m1.fc.r - 1.0 / m2.fc.r) : NAN;
+				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t, h, m1.centre - m2.centre,
+					ok ? m1.fc.r : NAN, ok ? m2.fc.r : NAN, sig);
+				if (ok && s.t >= 0.5 * vc->t_end - 1e-9 && nr < 1024) {
+					tr[nr] = s.t;
+					hr[nr++] = h;
 				}
-				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t,
-					m1.st || m2.st ? NAN : m1.apex - m2.apex, m1.centre - m2.centre,
-					m1.st || m2.st ? NAN : m1.fc.r, m1.st || m2.st ? NAN : m2.fc.r, sig);
-				if (!m1.st && !m2.st) {
-					double h = m1.apex - m2.apex;
-					sx += s.t;
-					sy += h;
-					sxx += s.t * s.t;
-					sxy += s.t * h;
-					nr++;
+				if (inwin) {
+					if (ok) {
+						ts[m] = s.t;
+						sg[m] = sig;
+						hh[m] = h;
+						a1[m] = m1.fc.r;
+						a2[m] = m2.fc.r;
+						hc[m++] = m1.centre - m2.centre;
+					}
+					fprintf(f, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant,
+						s.t, m1.apex, m2.apex, m1.st ? NAN : m1.fc.r, m2.st ? NAN : m2.fc.r,
+						m1.st ? NAN : m1.fc.xc, m1.st ? NAN : m1.fc.yc, m2.st ? NAN : m2.fc.xc,
+						m2.st ? NAN : m2.fc.yc, m1.centre, m2.centre, sig);
 				}
-				fprintf(f, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t,
-					m1.apex, m2.apex, m1.st ? NAN : m1.fc.r, m2.st ? NAN : m2.fc.r,
-					m1.st ? NAN : m1.fc.xc, m1.st ? NAN : m1.fc.yc, m2.st ? NAN : m2.fc.xc,
-					m2.st ? NAN : m2.fc.yc, m1.centre, m2.centre, sig);
 			}
 			data_snap_free(&s);
 		}
 		for (size_t k = 0; k < np; k++)
 			free(paths[k]);
 		free(paths);
-		double den = (double)nr * sxx - sx * sx;
-		rate[K] = nr >= 3 && den > 0 ? ((double)nr * sxy - sx * sy) / den : NAN;
+		/* vv_drift is the least-squares slope times the span of t */
+		rate[K] = nr >= 3 && tr[nr - 1] > tr[0] ? vv_drift(tr, hr, nr) / (tr[nr - 1] - tr[0]) : NAN;
 		struct vv_tavg as, ah;
 		if (!st && m >= 3 && !vv_time_average(ts, sg, m, -INFINITY, INFINITY, &as) &&
 		    !vv_time_average(ts, hh, m, -INFINITY, INFINITY, &ah)) {
