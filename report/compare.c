@@ -112,7 +112,7 @@ static void rise_item(FILE *f, const struct ctx *c)
 	fprintf(f, ") against the paper's %g~m", pdh);
 	against(f, dh, pdh);
 	double rate = jnum(jkey(r, "h_rate_second_half"));
-	if (jbool(jkey(jkey(jkey(c->res, "checks"), "capillary_rise.equilibrium"), "pass")) == 0 && isfinite(rate)) {
+	if (jbool(jkey(check(c, "capillary_rise.equilibrium"), "pass")) == 0 && isfinite(rate)) {
 		fputs(", but not settled: it still rose by ", f);
 		tex_num(f, rate, 2);
 		fputs("~m/s over the second half of the run, so this match depends on when the run stops", f);
@@ -202,7 +202,7 @@ static void consistency(FILE *f, const struct ctx *c)
 static void error_bars(FILE *f, const struct ctx *c)
 {
 	/* the key has a dot: jkey, not jpath */
-	struct json_object *ck = jkey(jkey(c->res, "checks"), "all.error_bars");
+	struct json_object *ck = check(c, "all.error_bars");
 	double chi2 = 0;
 	int dof = 0;
 	for (int b = 0; b < NBENCH; b++) {

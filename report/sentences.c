@@ -60,7 +60,7 @@ void write_sentences(FILE *f, struct ctx *c)
 	macro_end(f);
 
 	macro_begin(f, "RiseSentence");
-	int settled = jbool(jkey(jkey(jkey(c->res, "checks"), "capillary_rise.equilibrium"), "pass"));
+	int settled = jbool(jkey(check(c, "capillary_rise.equilibrium"), "pass"));
 	double rate = jnum(jkey(r, "h_rate_second_half"));
 	if (settled > 0)
 		fputs("At equilibrium (the rule of the equilibrium check) our $h_1 - h_2 = $ ", f);

@@ -61,6 +61,8 @@ int load_case(const char *path, struct data_case *dc);
 void sh_quote(FILE *f, const char *s);
 void gp_num(FILE *f, const char *name, double v);
 struct json_object *bench(const struct ctx *c, int b);
+/* results.json's check NAME ("capillary_rise.equilibrium"), or NULL */
+struct json_object *check(const struct ctx *c, const char *name);
 /* The capillary pressure's two measures: the mechanical (virial) pressure of record and
    the paper's Eq. (6), whichever keys results.json uses for them. */
 struct press_fit {
