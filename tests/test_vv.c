@@ -306,6 +306,57 @@ static void test_menisci_rate(void **state)
 	free(ck.c);
 }
 
+/* The film judge on two synthetic realisations, one whose stress stays at 0.1 while its
+   energy is 0.065 (a strained surface), one with both at 0.065 (a liquid's): sigma is
+   their mean, its error takes their scatter (K = 2: |a - b| / 2), and the per-
+   realisation energies and stress - energy differences are reported. */
+static void test_film_states(void **state)
+{
+	(void)state;
+	const char *path = tmp_write("film.ini", TABLE1 "fluid_rect = 0 0 0.4 0.3\nperiodic_x = 0 0.4\nt_end = 2.5\n\n"
+				     "[verify]\nmethod = film\nrealisations = 2\navg_window = 1.0\n");
+	struct vv_case vc;
+	struct mpf_error err = { 0 };
+	assert_int_equal(vv_case_load(&vc, path, "full", &err), MPF_OK);
+	double stress[2] = { 0.1, 0.065 }, energy = 0.065, Lx = 0.4;
+	struct vv_run run[2] = { { .ok = 1, .found = 1 }, { .ok = 1, .found = 1 } };
+	char data[512];
+	snprintf(data, sizeof data, "%s/data", tmp_dir());
+	assert_int_equal(vv_mkdirs(data), 0);
+	for (int k = 0; k < 2; k++) {
+		snprintf(run[k].dir, sizeof run[k].dir, "%s/s%d", tmp_dir(), k + 1);
+		snprintf(run[k].variant, sizeof run[k].variant, "s%d", k + 1);
+		assert_int_equal(vv_mkdirs(run[k].dir), 0);
+		char name[64], *text = malloc(1 << 16);
+		assert_non_null(text);
+		size_t at = (size_t)snprintf(text, 1 << 16, "t,pixx,piyy,es,ep\n");
+		for (int q = 0; q <= 250; q++)  /* pixx carries the stress, es + ep the energy */
+			at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,%.12g,0,%.12g,%.12g\n", 0.01 * q,
+					       -stress[k] * 2 * Lx, 0.75 * energy * 2 * Lx, 0.25 * energy * 2 * Lx);
+		snprintf(name, sizeof name, "s%d/series.csv", k + 1);
+		tmp_write(name, text);
+		free(text);
+	}
+	struct vv_bench b = { .run_sigma = calloc(2, sizeof(double)) };
+	assert_non_null(b.run_sigma);
+	struct vv_checks ck = { 0 };
+	assert_int_equal(vv_judge_film(&vc, run, 2, data, &b, &ck, &err), MPF_OK);
+	print_message("  synthetic film: sigma %.6f +- %.6f; %s\n", b.sigma, b.sigma_err, b.summary);
+	assert_true(fabs(b.sigma - 0.0825) < 1e-9);
+	assert_true(fabs(b.sigma_err - 0.0175) < 1e-9);
+	const struct vv_item *en = vv_get(&b, "surface_energy_k"), *ex = vv_get(&b, "stress_minus_energy_k");
+	assert_non_null(en);
+	assert_non_null(ex);
+	assert_int_equal((int)en->n, 2);
+	assert_int_equal((int)ex->n, 2);
+	for (int k = 0; k < 2; k++) {
+		assert_true(fabs(en->a[k] - energy) < 1e-9);
+		assert_true(fabs(ex->a[k] - (stress[k] - energy)) < 1e-9);
+	}
+	vv_bench_free(&b);
+	free(ck.c);
+}
+
 /* Regression: within tolerance passes, outside or unrecorded fails; a passing check
    recorded as "pass" must keep passing. Reproduction: band and ratio. */
 static void test_gate(void **state)
@@ -513,6 +564,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_gate, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_row, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_menisci_rate, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_film_states, tmp_setup, tmp_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -2,7 +2,11 @@
    free surfaces, at rest after its settling phase. Its surface stress, the tension a
    Laplace pressure feels, is sigma = (int p_yy - p_xx dA) / (2 L_x) from the exact pair
    virial (solver/diagnostics.c sim_virial); the surface energy (E_s + E_P) / (2 L_x)
-   is kept beside it (on a lattice the two differ). Each realisation is averaged over
+   is kept beside it, per realisation. For a liquid's surface the two are equal; a
+   surface whose particles froze in a strained arrangement carries a stress above its
+   energy (Shuttleworth's surface stress f = gamma + d gamma / d strain), so their
+   difference per realisation (stress_minus_energy_k) says which kind each run ended
+   in (measured 2026-12-17: README, Results). Each realisation is averaged over
    its last avg_window with block-averaged errors, the equilibrium rule (vv.h) is
    checked on the stress, and the realisations are combined with vv_combine. */
 #include <math.h>
@@ -17,7 +21,7 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	double Lx = c->periodic_x[1] - c->periodic_x[0];
 	if (!(Lx > 0))
 		return mpf_fail(err, MPF_EINPUT, "%s: method film needs periodic_x", vc->path);
-	double errk[VV_MAX_REAL], en[VV_MAX_REAL], drift[VV_MAX_REAL], still[VV_MAX_REAL];
+	double errk[VV_MAX_REAL], en[VV_MAX_REAL], drift[VV_MAX_REAL], still[VV_MAX_REAL], ex[VV_MAX_REAL];
 	int K = 0, st;
 	FILE *f = vv_data_open(datadir, vc->data_name, "_film.csv", err);
 	if (!f)
@@ -56,6 +60,7 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 		b->sigma_k[K] = b->run_sigma[i] = bad ? NAN : as.mean;
 		errk[K] = bad ? NAN : as.se;
 		en[K] = bad ? NAN : ae.mean;
+		ex[K] = bad ? NAN : as.mean - ae.mean;
 		drift[K] = bad ? NAN : as.drift;
 		still[K] = !bad && as.settled;
 		K++;
@@ -77,12 +82,18 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	vv_put(b, "length_x", Lx);
 	vv_put(b, "avg_window", vc->avg_window);
 	vv_put_array(b, "sigma_err_k", errk, K);
+	vv_put_array(b, "surface_energy_k", en, K);
+	vv_put_array(b, "stress_minus_energy_k", ex, K);
 	vv_put_array(b, "stress_drift_k", drift, K);
 	vv_put_array(b, "settled", still, K);
 	vv_put_text(b, "sigma_err_note", "per run: block-averaged se of the time mean; over the realisations: "
 		    "se = sqrt(max(sd^2, rms se^2) / K)");
 	vv_equilibrium_report(vc, b, ck, "the stress", "realisations", K - nstill, K);
-	snprintf(b->summary, sizeof b->summary, "surface stress %.4f +- %.4f, surface energy %.4f, settled %d/%d",
-		 b->sigma, b->sigma_err, E, nstill, K);
+	char per[256] = "";
+	for (int k = 0; k < K && strlen(per) < sizeof per - 32; k++)
+		snprintf(per + strlen(per), sizeof per - strlen(per), "%s%.4f/%.4f", k ? " " : "", b->sigma_k[k], en[k]);
+	snprintf(b->summary, sizeof b->summary,
+		 "surface stress %.4f +- %.4f, surface energy %.4f, settled %d/%d; stress/energy per realisation %s",
+		 b->sigma, b->sigma_err, E, nstill, K, per);
 	return MPF_OK;
 }

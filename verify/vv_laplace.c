@@ -7,7 +7,10 @@
    Each run is averaged over its last avg_window (the runs settle first, by the case's
    settle_* keys); the equilibrium rule (vv.h) is checked on pm_int in every run. Per
    radius: mean over the realisations with vv_combine; the fit's slope error is
-   Birge-scaled when chi2/dof > 1. */
+   Birge-scaled when chi2/dof > 1. Beside it, each drop's surface energy per unit
+   length (E_s + E_P) / (2 pi R), time-averaged like the pressures: the energy route,
+   which for a liquid's surface gives the same sigma and here does not (README,
+   Results: the film's states). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,7 +20,7 @@
 
 struct lap {
 	double R, vmax;
-	struct vv_tavg pm, p, pl;
+	struct vv_tavg pm, p, pl, en;
 	int ok;
 };
 
@@ -59,16 +62,25 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			continue;
 		int ri = i / K, k = i % K;
 		struct data_series s;
-		const char *names[] = { "t", "p_int", "p_layer", "vmax", "pm_int" };
-		const double *col[5];
-		if ((st = vv_series_cols(r, &s, names, col, 5, err)))
+		const char *names[] = { "t", "p_int", "p_layer", "vmax", "pm_int", "es", "ep" };
+		const double *col[7];
+		if ((st = vv_series_cols(r, &s, names, col, 7, err)))
 			return st;
 		struct lap *l = &L[ri][k];
 		l->R = sqrt(r->fluid * c->l0 * c->l0 / M_PI);
+		double *epl = malloc(s.n * sizeof *epl);
+		if (!epl) {
+			data_series_free(&s);
+			return mpf_fail(err, MPF_ENOMEM, "out of memory");
+		}
+		for (size_t q = 0; q < s.n; q++)
+			epl[q] = (col[5][q] + col[6][q]) / (2 * M_PI * l->R);
 		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
 		int bad = vv_time_average(col[0], col[4], s.n, t0, t1, &l->pm) |
 			  vv_time_average(col[0], col[1], s.n, t0, t1, &l->p) |
-			  vv_time_average(col[0], col[2], s.n, t0, t1, &l->pl);
+			  vv_time_average(col[0], col[2], s.n, t0, t1, &l->pl) |
+			  vv_time_average(col[0], epl, s.n, t0, t1, &l->en);
+		free(epl);
 		struct vv_tavg vm;
 		vv_time_average(col[0], col[3], s.n, t0, t1, &vm);
 		l->vmax = vm.mean;
@@ -78,10 +90,12 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	/* per radius: the realisations combined, for both measures */
 	double R[VV_MAX_RADII], pm[VV_MAX_RADII], em[VV_MAX_RADII], p6[VV_MAX_RADII], e6[VV_MAX_RADII];
 	double pl[VV_MAX_RADII], vm[VV_MAX_RADII], set[VV_MAX_RADII], drift[VV_MAX_RADII];
+	double en[VV_MAX_RADII], ensd[VV_MAX_RADII];
 	double chi2 = 0, chi2_6 = 0;
 	int dof = 0, dof6 = 0, nset = 0;
 	for (int i = 0; i < nr; i++) {
 		double a[VV_MAX_REAL], ae[VV_MAX_REAL], b6[VV_MAX_REAL], be[VV_MAX_REAL], d[VV_MAX_REAL];
+		double ek[VV_MAX_REAL];
 		double rr = 0, ll = 0, vv = 0;
 		int m = 0, allset = 1;
 		for (int k = 0; k < K; k++) {
@@ -91,6 +105,7 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			b6[k] = l->ok ? l->p.mean : NAN;
 			be[k] = l->ok ? l->p.se : NAN;
 			d[k] = l->ok ? l->pm.drift : NAN;
+			ek[k] = l->ok ? l->en.mean : NAN;
 			if (l->ok) {
 				rr += l->R;
 				ll += l->pl.mean;
@@ -118,6 +133,7 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		pl[i] = m ? ll / m : NAN;
 		vm[i] = m ? vv / m : NAN;
 		drift[i] = vv_mean(d, K, NULL);
+		en[i] = vv_mean(ek, K, &ensd[i]);
 		set[i] = allset;
 		nset += allset;
 	}
@@ -164,6 +180,8 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	vv_put_array(b, "p_mech_err", em, nr);
 	vv_put_array(b, "p_mech_times_R", pmR, nr);
 	vv_put_array(b, "p_mech_drift", drift, nr);
+	vv_put_array(b, "surface_energy_per_length", en, nr);
+	vv_put_array(b, "surface_energy_per_length_spread", ensd, nr);
 	vv_put(b, "radii_settled", nset);
 	vv_put_array(b, "radii", R, nr);
 	vv_put_array(b, "p_in", p6, nr);
@@ -185,19 +203,24 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	fprintf(f, "# %s: interior pressure time-averaged over the last %g of each run, mean of %d realisations;\n"
 		"# R = sqrt(N l0^2 / pi); p_in: Eq. (6); p_mech: mechanical (virial), the measure of record;\n"
 		"# settled = 0: the drop did not meet the equilibrium rule\n"
-		"R,inv_R,p_in,p_in_err,p_layer,t_eq,settled,vmax,parasitic_ratio,p_mech,p_mech_err\n",
+		"# energy_per_length: (E_s + E_P) / (2 pi R), the energy route, beside\n"
+		"R,inv_R,p_in,p_in_err,p_layer,t_eq,settled,vmax,parasitic_ratio,p_mech,p_mech_err,energy_per_length\n",
 		vc->name, vc->avg_window, K);
 	for (int i = 0; i < nr; i++)
-		fprintf(f, "%.6g,%.6g,%.9g,%.4g,%.9g,%.4g,%d,%.4g,%.4g,%.9g,%.4g\n", R[i], invR[i], p6[i], e6[i],
-			pl[i], c->settle_until, (int)set[i], vm[i], par[i], pm[i], em[i]);
+		fprintf(f, "%.6g,%.6g,%.9g,%.4g,%.9g,%.4g,%d,%.4g,%.4g,%.9g,%.4g,%.9g\n", R[i], invR[i], p6[i], e6[i],
+			pl[i], c->settle_until, (int)set[i], vm[i], par[i], pm[i], em[i], en[i]);
 	fclose(f);
 	char pin[256] = "";
 	for (int i = 0; i < nr; i++)
 		snprintf(pin + strlen(pin), sizeof pin - strlen(pin), "%s%.3f%s", i ? " " : "", pmR[i],
 			 set[i] ? "" : "*");
+	char epl[256] = "";
+	for (int i = 0; i < nr; i++)
+		snprintf(epl + strlen(epl), sizeof epl - strlen(epl), "%s%.4f", i ? " " : "", en[i]);
 	snprintf(b->summary, sizeof b->summary,
-		 "intercept %.3f +- %.3f, P_mech R = %s%s, settled %d/%d; Eq. (6): sigma %.4f, intercept %.3f",
+		 "intercept %.3f +- %.3f, P_mech R = %s%s, settled %d/%d; Eq. (6): sigma %.4f, intercept %.3f; "
+		 "(E_s + E_P) / (2 pi R) = %s",
 		 fsm ? NAN : fm.intercept, fsm ? NAN : fm.err_intercept, pin, nset < nr ? " (*: not settled)" : "",
-		 nset, nr, fs6 ? NAN : f6.slope, fs6 ? NAN : f6.intercept);
+		 nset, nr, fs6 ? NAN : f6.slope, fs6 ? NAN : f6.intercept, epl);
 	return MPF_OK;
 }
