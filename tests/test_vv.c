@@ -444,6 +444,30 @@ static void test_gate(void **state)
 	assert_non_null(strstr(text, "a.sigma = 0.04 0.0015\n"));
 	assert_non_null(strstr(text, "b.sigma = 0.051 0.00255  # capped"));
 	free(text);
+	/* the energy route (sigma_energy, where a benchmark has one) is held like sigma:
+	   recorded by the same rule, within tolerance passes, outside or unrecorded fails */
+	assert_int_equal(vv_put(&b[0], "sigma_energy", 0.065), 0);
+	assert_int_equal(vv_put(&b[0], "sigma_energy_err", 0.0002), 0);
+	f = open_memstream(&text, &len);
+	assert_int_equal(vv_gate_record(f, gate, "ci", b, 2, &none), MPF_OK);
+	fclose(f);
+	assert_non_null(strstr(text, "a.sigma_energy = 0.065 0.0006\n"));
+	free(text);
+	struct vv_table *ge = calloc(1, sizeof *ge);
+	assert_int_equal(vv_table_load(ge, tmp_write("gatee.ini", "[regression]\nk_sd = 4\n[reproduction]\n"
+						     "benchmarks = a\n[expected.ci]\na.sigma = 0.040 0.002\n"
+						     "a.sigma_energy = 0.065 0.0006\n"), &err), MPF_OK);
+	b[0].sigma = 0.040;
+	assert_int_equal(vv_gate_apply(ge, paper, "ci", b, 1, &none, &r, &err), MPF_OK);
+	assert_true(r.regression_pass);
+	((struct vv_item *)vv_get(&b[0], "sigma_energy"))->v = 0.0657;  /* outside 0.065 +- 0.0006 */
+	assert_int_equal(vv_gate_apply(ge, paper, "ci", b, 1, &none, &r, &err), MPF_OK);
+	assert_false(r.regression_pass);
+	assert_non_null(strstr(r.failures[0], "a.sigma_energy = 0.0657 outside"));
+	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 1, &none, &r, &err), MPF_OK);
+	assert_false(r.regression_pass);
+	free(ge);
+	vv_bench_free(&b[0]);
 	/* gate.ini rejects unknown keys, naming file and line */
 	assert_int_not_equal(vv_table_load(gate, tmp_write("gate.ini", "[regression]\nk_sd = 4\nslack = 2\n"), &err),
 			     MPF_OK);

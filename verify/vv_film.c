@@ -21,7 +21,8 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	double Lx = c->periodic_x[1] - c->periodic_x[0];
 	if (!(Lx > 0))
 		return mpf_fail(err, MPF_EINPUT, "%s: method film needs periodic_x", vc->path);
-	double errk[VV_MAX_REAL], en[VV_MAX_REAL], drift[VV_MAX_REAL], still[VV_MAX_REAL], ex[VV_MAX_REAL];
+	double errk[VV_MAX_REAL], en[VV_MAX_REAL], ene[VV_MAX_REAL], drift[VV_MAX_REAL], still[VV_MAX_REAL];
+	double ex[VV_MAX_REAL];
 	int K = 0, st;
 	FILE *f = vv_data_open(datadir, vc->data_name, "_film.csv", err);
 	if (!f)
@@ -60,6 +61,7 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 		b->sigma_k[K] = b->run_sigma[i] = bad ? NAN : as.mean;
 		errk[K] = bad ? NAN : as.se;
 		en[K] = bad ? NAN : ae.mean;
+		ene[K] = bad ? NAN : ae.se;
 		ex[K] = bad ? NAN : as.mean - ae.mean;
 		drift[K] = bad ? NAN : as.drift;
 		still[K] = !bad && as.settled;
@@ -74,11 +76,17 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	vv_combine(b->sigma_k, errk, K, &m);
 	vv_put_mean(b, &m);
 	double sde, E = vv_mean(en, K, &sde);
+	/* the energy route as an estimate with its standard error, by the same rule as the
+	   stress's (vv_combine): a regression observable of the gate */
+	struct vv_mean me;
+	vv_combine(en, ene, K, &me);
 	int nstill = 0;
 	for (int k = 0; k < K; k++)
 		nstill += still[k] != 0;
 	vv_put(b, "surface_energy", E);
 	vv_put(b, "surface_energy_spread", sde);
+	vv_put(b, "sigma_energy", me.mean);
+	vv_put(b, "sigma_energy_err", me.se);
 	vv_put(b, "length_x", Lx);
 	vv_put(b, "avg_window", vc->avg_window);
 	vv_put_array(b, "sigma_err_k", errk, K);
@@ -93,7 +101,7 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	for (int k = 0; k < K && strlen(per) < sizeof per - 32; k++)
 		snprintf(per + strlen(per), sizeof per - strlen(per), "%s%.4f/%.4f", k ? " " : "", b->sigma_k[k], en[k]);
 	snprintf(b->summary, sizeof b->summary,
-		 "surface stress %.4f +- %.4f, surface energy %.4f, settled %d/%d; stress/energy per realisation %s",
-		 b->sigma, b->sigma_err, E, nstill, K, per);
+		 "surface stress %.4f +- %.4f, surface energy %.4f +- %.4f, settled %d/%d; stress/energy per realisation %s",
+		 b->sigma, b->sigma_err, E, me.se, nstill, K, per);
 	return MPF_OK;
 }

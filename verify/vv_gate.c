@@ -135,6 +135,12 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 	for (int i = 0; i < nb; i++) {
 		snprintf(name, sizeof name, "%s.sigma", b[i].name);
 		regress(g, sec, gate, name, b[i].sigma, 1);
+		/* the energy route, where a benchmark has one (film, capillary pressure) */
+		const struct vv_item *se = vv_get(&b[i], "sigma_energy");
+		if (se) {
+			snprintf(name, sizeof name, "%s.sigma_energy", b[i].name);
+			regress(g, sec, gate, name, se->v, 1);
+		}
 	}
 	/* A pooled check (all.*) was recorded over every benchmark of the section: compare it
 	   only when each benchmark with a recorded sigma was judged in this run, so that
@@ -162,6 +168,8 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 			judged |= strncmp(gate->key[e], b[i].name, n) == 0 && gate->key[e][n] == '.';
 			snprintf(name, sizeof name, "%s.sigma", b[i].name);
 			found |= strcmp(gate->key[e], name) == 0;
+			snprintf(name, sizeof name, "%s.sigma_energy", b[i].name);
+			found |= strcmp(gate->key[e], name) == 0 && vv_get(&b[i], "sigma_energy");
 		}
 		for (size_t i = 0; i < ck->n; i++)
 			found |= strcmp(gate->key[e], ck->c[i].name) == 0;
@@ -252,6 +260,13 @@ int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, con
 		double tol = kse * b[i].sigma_err, cap = mrel * fabs(b[i].sigma);
 		fprintf(f, "%s.sigma = %.6g %.3g%s\n", b[i].name, b[i].sigma, isfinite(tol) ? fmin(tol, cap) : cap,
 			isfinite(tol) && tol <= cap ? "" : "  # capped: k_se * se exceeds max_rel");
+		/* the energy route by the same rule */
+		const struct vv_item *se = vv_get(&b[i], "sigma_energy"), *ee = vv_get(&b[i], "sigma_energy_err");
+		if (se) {
+			double v = se->v, t = kse * (ee ? ee->v : NAN), c = mrel * fabs(v);
+			fprintf(f, "%s.sigma_energy = %.6g %.3g%s\n", b[i].name, v, isfinite(t) ? fmin(t, c) : c,
+				isfinite(t) && t <= c ? "" : "  # capped: k_se * se exceeds max_rel");
+		}
 	}
 	for (size_t i = 0; i < ck->n; i++) {
 		const struct vv_check *c = &ck->c[i];

@@ -90,12 +90,12 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	/* per radius: the realisations combined, for both measures */
 	double R[VV_MAX_RADII], pm[VV_MAX_RADII], em[VV_MAX_RADII], p6[VV_MAX_RADII], e6[VV_MAX_RADII];
 	double pl[VV_MAX_RADII], vm[VV_MAX_RADII], set[VV_MAX_RADII], drift[VV_MAX_RADII];
-	double en[VV_MAX_RADII], ensd[VV_MAX_RADII];
+	double en[VV_MAX_RADII], ensd[VV_MAX_RADII], ense[VV_MAX_RADII];
 	double chi2 = 0, chi2_6 = 0;
 	int dof = 0, dof6 = 0, nset = 0;
 	for (int i = 0; i < nr; i++) {
 		double a[VV_MAX_REAL], ae[VV_MAX_REAL], b6[VV_MAX_REAL], be[VV_MAX_REAL], d[VV_MAX_REAL];
-		double ek[VV_MAX_REAL];
+		double ek[VV_MAX_REAL], eke[VV_MAX_REAL];
 		double rr = 0, ll = 0, vv = 0;
 		int m = 0, allset = 1;
 		for (int k = 0; k < K; k++) {
@@ -106,6 +106,7 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			be[k] = l->ok ? l->p.se : NAN;
 			d[k] = l->ok ? l->pm.drift : NAN;
 			ek[k] = l->ok ? l->en.mean : NAN;
+			eke[k] = l->ok ? l->en.se : NAN;
 			if (l->ok) {
 				rr += l->R;
 				ll += l->pl.mean;
@@ -133,12 +134,20 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		pl[i] = m ? ll / m : NAN;
 		vm[i] = m ? vv / m : NAN;
 		drift[i] = vv_mean(d, K, NULL);
-		en[i] = vv_mean(ek, K, &ensd[i]);
+		vv_mean(ek, K, &ensd[i]);
+		struct vv_mean me;
+		vv_combine(ek, eke, K, &me);
+		en[i] = me.mean;
+		ense[i] = me.se;
 		set[i] = allset;
 		nset += allset;
 	}
-	struct fit_line fm, f6;
+	struct fit_line fm, f6, fe;
 	int fsm = fit_radii(R, pm, em, nr, &fm), fs6 = fit_radii(R, p6, e6, nr, &f6);
+	/* the energy route: (E_s + E_P) / (2 pi R) = sigma_E + c_E / R, the drop's energy per
+	   length extrapolated to a flat surface (1/R -> 0), the flat film's measure; the same
+	   weighted, Birge-scaled fit as the pressures' */
+	int fse = fit_radii(R, en, ense, nr, &fe);
 	/* each realisation's own line, with its own errors: the realisations' sigmas */
 	for (int k = 0; k < K; k++) {
 		double pk[VV_MAX_RADII], sk[VV_MAX_RADII];
@@ -180,6 +189,9 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	vv_put_array(b, "p_mech_err", em, nr);
 	vv_put_array(b, "p_mech_times_R", pmR, nr);
 	vv_put_array(b, "p_mech_drift", drift, nr);
+	vv_put(b, "sigma_energy", fse ? NAN : fe.intercept);
+	vv_put(b, "sigma_energy_err", fse ? NAN : fe.err_intercept);
+	vv_put(b, "energy_slope", fse ? NAN : fe.slope);
 	vv_put_array(b, "surface_energy_per_length", en, nr);
 	vv_put_array(b, "surface_energy_per_length_spread", ensd, nr);
 	vv_put(b, "radii_settled", nset);
@@ -219,8 +231,9 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		snprintf(epl + strlen(epl), sizeof epl - strlen(epl), "%s%.4f", i ? " " : "", en[i]);
 	snprintf(b->summary, sizeof b->summary,
 		 "intercept %.3f +- %.3f, P_mech R = %s%s, settled %d/%d; Eq. (6): sigma %.4f, intercept %.3f; "
-		 "(E_s + E_P) / (2 pi R) = %s",
+		 "(E_s + E_P) / (2 pi R) = %s, to 1/R = 0: %.4f +- %.4f",
 		 fsm ? NAN : fm.intercept, fsm ? NAN : fm.err_intercept, pin, nset < nr ? " (*: not settled)" : "",
-		 nset, nr, fs6 ? NAN : f6.slope, fs6 ? NAN : f6.intercept, epl);
+		 nset, nr, fs6 ? NAN : f6.slope, fs6 ? NAN : f6.intercept, epl, fse ? NAN : fe.intercept,
+		 fse ? NAN : fe.err_intercept);
 	return MPF_OK;
 }
