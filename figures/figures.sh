@@ -203,6 +203,12 @@ else
 	note rise_history "no data/capillary_rise_history.csv in $O (the judge writes it)"
 fi
 
+if [ -s "$O/data/film_film.csv" ]; then
+	plot film_history "hist='$O/data/film_film.csv'"
+else
+	note film_history "no data/film_film.csv in $O (the judge writes it)"
+fi
+
 # the study's sections (issue 10): report-values writes their data only when
 # out/study/methods.csv has the rows
 for n in fail_bulk fail_area fail_momentum fail_dt fail_kernel speed_resolution speed_accuracy; do

@@ -202,4 +202,15 @@ void write_plot_data(struct ctx *c)
 		gp_num(f, "dh_paper", jnum(jkey(r, "paper_h1_minus_h2")));
 		fclose(f);
 	}
+	/* the film's states figure: its averaging window and number of realisations */
+	struct json_object *fm = bench(c, 3);
+	f = open_out(c->data, "film.gp");
+	if (f) {
+		fputs("# written by report-values: the film's averaging window and realisations (results.json)\n", f);
+		gp_num(f, "avg_window", jnum(jkey(fm, "avg_window")));
+		double real[64];
+		int nreal = jnums(jkey(fm, "sigma_realisations"), real, 64);
+		gp_num(f, "nreal", nreal > 0 ? nreal : NAN);
+		fclose(f);
+	}
 }

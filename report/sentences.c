@@ -84,6 +84,38 @@ void write_sentences(FILE *f, struct ctx *c)
 	      "$\\sigma = 0.041$~N/m.", f);
 	macro_end(f);
 
+	/* the film's realisations: stress against energy, and the drops' energy route */
+	struct json_object *fm = bench(c, B_FILM);
+	double fs[64], fe[64], pe[32], pr[32];
+	int nk = jnums(jkey(fm, "sigma_realisations"), fs, 64), ne = jnums(jkey(fm, "surface_energy_k"), fe, 64);
+	macro_begin(f, "FilmSentence");
+	if (nk > 0 && ne == nk) {
+		fputs("Stress / energy of the realisations here: ", f);
+		for (int k = 0; k < nk; k++) {
+			fputs(k ? ", " : "", f);
+			tex_num(f, fs[k], 3);
+			fputs(" / ", f);
+			tex_num(f, fe[k], 3);
+		}
+		fputs("~N/m.", f);
+		int nr = jnums(jkey(bench(c, B_PRESS), "surface_energy_per_length"), pe, 32);
+		if (jnums(jkey(bench(c, B_PRESS), "radii"), pr, 32) == nr && nr > 0) {
+			fputs(" The drops of the capillary-pressure benchmark have $(E_s + E_P)/(2\\pi R) = $ ", f);
+			for (int i = 0; i < nr; i++) {
+				fputs(i ? (i + 1 < nr ? ", " : " and ") : "", f);
+				tex_num(f, pe[i], 3);
+			}
+			fputs("~N/m at $R = $ ", f);
+			for (int i = 0; i < nr; i++) {
+				fputs(i ? (i + 1 < nr ? ", " : " and ") : "", f);
+				tex_num(f, pr[i], 2);
+			}
+			fputs("~m, against their mechanical $P_\\mathrm{in} R$ of Fig.~4.", f);
+		}
+	} else
+		fputs("results.json has no film realisations with their energies.", f);
+	macro_end(f);
+
 	/* energy and momentum of the droplet run, from its series.csv */
 	char path[PATHLEN + 16];
 	sfmt(path, sizeof path, "%s/series.csv", c->dir_drop);
