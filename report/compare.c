@@ -142,10 +142,24 @@ static void film_item(FILE *f, const struct ctx *c)
 	      "$\\int (p_{yy} - p_{xx})\\,dA / (2 L_x) = $ ", f);
 	pm(f, s, c->sigma_err[B_FILM], 4);
 	fputs("~N/m against the surface energy $(E_s + E_P)/(2 L_x) = $ ", f);
-	tex_num(f, E, 4);
+	double Ee = jnum(jkey(o, "sigma_energy_err"));
+	if (isfinite(Ee))
+		pm(f, E, Ee, 4);
+	else
+		tex_num(f, E, 4);
 	fputs("~N/m", f);
 	if (isfinite(s) && isfinite(E) && E != 0)
-		fprintf(f, " (stress / energy %.2f: on a lattice the two differ)", s / E);
+		fprintf(f, " (stress / energy %.2f)", s / E);
+	struct json_object *po = bench(c, B_PRESS);
+	double pe = jnum(jkey(po, "sigma_energy")), pee = jnum(jkey(po, "sigma_energy_err"));
+	if (isfinite(pe)) {
+		fputs("; the drops' energy per length, $(E_s + E_P)/(2\\pi R)$ taken to $1/R = 0$, is ", f);
+		pm(f, pe, pee, 4);
+		fputs("~N/m", f);
+	}
+	fputs(". A liquid's surface has stress equal to energy. Here the energy route agrees across geometries "
+	      "while the stress depends on how many particles each face froze with "
+	      "(Fig.~\\ref{fig:film-history}): the stress-route $\\sigma$s are not one material constant", f);
 	if (isfinite(s) && isfinite(m.sigma) && s > 0)
 		fprintf(f, "; the capillary pressure's mechanical $\\sigma$ is %.2f times the film stress", m.sigma / s);
 	fputs(".\n", f);

@@ -103,6 +103,13 @@ grep -q '"status": "ok"' "$target" 2> /dev/null && ok "the redone run.json says 
 grep -q '^verify: 1 solver runs to do' "$tmp/redo.log" && grep -q '^verify: 1 of 1 runs done, 100% of the particle-steps, [0-9]* s spent, about 0 s left (tiny/s1)' "$tmp/redo.log" \
 	&& ok "progress: the pending runs, then a line per finished run" \
 	|| no "progress lines missing: $(grep '^verify:' "$tmp/redo.log" | tr '\n' ';')"
+# progress counts only the runs of the goals' cases (make verify-a), all for make verify
+printf '# 100 particle-steps\n%s/runs/a/s1/run.json: %s/st1 $(B)/mpf | vv-progress\n# 300 particle-steps\n%s/runs/b/s1/run.json: %s/st2 $(B)/mpf | vv-progress\n' \
+	"$tmp/p" "$tmp" "$tmp/p" "$tmp" > "$tmp/two.mk"
+one=$(sh verify/progress.sh start "$tmp/two.mk" "$tmp/pst" verify-a 2>&1)
+all=$(sh verify/progress.sh start "$tmp/two.mk" "$tmp/pst" verify 2>&1)
+[ "$one" = "verify: 1 solver runs to do, 100 particle-steps" ] && [ "$all" = "verify: 2 solver runs to do, 400 particle-steps" ] \
+	&& ok "progress: make verify-<case> counts that case's runs only" || no "progress counts: '$one' / '$all'"
 last=$(tail -n 1 "$d/series.csv" 2> /dev/null | cut -d, -f1)
 [ "$last" = "0.005" ] && ok "the redone series.csv ends at t_end (t = $last)" || no "series.csv ends at t = '$last'"
 [ -s "$d/final.vtk" ] && ok "final.vtk is written" || no "no final.vtk"

@@ -2,19 +2,35 @@
 # Progress of make verify (issue 8): one line per finished solver run, with runs done
 # of those pending, the time spent and an estimate of the time left (by particle-steps,
 # which the plan gives per run).
-#   progress.sh start MK STATE   before the first run: the pending runs of the plan MK
-#                                (run.json missing or older than its stamp), their cost
+#   progress.sh start MK STATE [GOAL...]   before the first run: the pending runs of the
+#                                plan MK (run.json missing or older than its stamp), their
+#                                cost; with goals verify-<case> only (make verify-film),
+#                                only those cases' runs
 #   progress.sh done STATE COST NAME   after a run: append it, print the line
 set -e
 case "$1" in
 start)
   mk=$2 state=$3
+  shift 3
+  # make's goals: verify-<case> alone restricts the count to those cases' runs
+  only=""
+  for g in "$@"; do
+    case "$g" in
+      verify-*) only="$only ${g#verify-}" ;;
+      verify|gate-ci) only=""; break ;;
+    esac
+  done
   # the plan: "# <cost> particle-steps" then "<target>: <stamp> $(B)/mpf"
   awk -v B="${B:-build}" '
     /^# [0-9.e+]+ particle-steps$/ { cost = $2; next }
     cost != "" && /^[^ \t#].*run\.json: / {
       split($0, a, ": "); split(a[2], d, " "); print a[1], d[1], cost; cost = "" }' "$mk" |
   while read -r target stamp cost; do
+    if [ -n "$only" ]; then
+      want=0
+      for c in $only; do case "$target" in */runs/"$c"/*) want=1 ;; esac; done
+      [ "$want" -eq 1 ] || continue
+    fi
     if [ ! -f "$target" ] || [ "$stamp" -nt "$target" ]; then echo "$cost"; fi
   done | awk -v now="$(date +%s)" '{ n++; c += $1 } END { printf "start %d %d %.6g\n", now, n, c }' > "$state"
   set -- $(cat "$state")

@@ -410,7 +410,7 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 	   pending runs before the first starts; each run prints a line when it ends */
 	fprintf(f, "VV_PLAN_FILE := $(lastword $(MAKEFILE_LIST))\nVV_PROGRESS ?= $(B)/progress-%s\n"
 		".PHONY: vv-progress\nvv-progress:\n\t@B=$(B) sh verify/progress.sh start $(VV_PLAN_FILE) "
-		"$(VV_PROGRESS)\n", ncases ? cases[0].subset : "x");
+		"$(VV_PROGRESS) $(MAKECMDGOALS)\n", ncases ? cases[0].subset : "x");
 	for (int c = 0; c < ncases; c++) {
 		int nr;
 		if ((st = vv_case_runs(&cases[c], root, runs, &nr, err)))
