@@ -190,6 +190,19 @@ $(O)/study/amplitude/amplitude.csv: verify/study/amplitude.sh verify/droplet_osc
 .PHONY: study-protocol
 study-protocol: $(B)/mpf
 	@RUN='$(RUN)' sh verify/study/protocol.sh $(B) $(O)/runs $(O)/study/protocol
+# issue 8: the film's states (README, Results): verify/film.ini to t = 10, seeds 1 to 8,
+# with the settling protocol and without it; one target per run (make -j2), about 150 s each
+FILM_STATE_SEEDS := 1 2 3 4 5 6 7 8
+FILM_STATES := $(foreach p,settle none,$(FILM_STATE_SEEDS:%=$(O)/study/film_states/$(p)_s%/run.json))
+$(O)/study/film_states/settle_s%/run.json: verify/film.ini reference/table1.ini $(B)/mpf
+	@rm -rf $(dir $@)
+	OMP_NUM_THREADS=1 $(RUN) $(B)/mpf verify/film.ini --out $(dir $@) --quiet --set perturb=1e-09 --set seed=$* --set t_end=10
+$(O)/study/film_states/none_s%/run.json: verify/film.ini reference/table1.ini $(B)/mpf
+	@rm -rf $(dir $@)
+	OMP_NUM_THREADS=1 $(RUN) $(B)/mpf verify/film.ini --out $(dir $@) --quiet --set perturb=1e-09 --set seed=$* --set t_end=10 --set settle_until=0
+.PHONY: study-film-states
+study-film-states: $(FILM_STATES)
+	@sh verify/study/film_states.sh $(O)/study/film_states
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
 study-settling: $(B)/mpf
 	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling
