@@ -203,6 +203,16 @@ else
 	note rise_history "no data/capillary_rise_history.csv in $O (the judge writes it)"
 fi
 
+if [ -s "$O/data/capillary_pressure_runs.csv" ] && [ -s "$O/data/film_runs.csv" ]; then
+	if [ -s "$O/study/film_states/film_states.csv" ]; then
+		plot surface_density "drops='$O/data/capillary_pressure_runs.csv'; films='$O/data/film_runs.csv'; states='$O/study/film_states/film_states.csv'"
+	else
+		plot surface_density "drops='$O/data/capillary_pressure_runs.csv'; films='$O/data/film_runs.csv'"
+	fi
+else
+	note surface_density "no data/capillary_pressure_runs.csv or data/film_runs.csv in $O (the judge writes them)"
+fi
+
 if [ -s "$O/data/film_film.csv" ]; then
 	plot film_history "hist='$O/data/film_film.csv'"
 else

@@ -211,6 +211,7 @@ void write_plot_data(struct ctx *c)
 		double real[64];
 		int nreal = jnums(jkey(fm, "sigma_realisations"), real, 64);
 		gp_num(f, "nreal", nreal > 0 ? nreal : NAN);
+		gp_num(f, "sigma_energy", jnum(jkey(fm, "sigma_energy")));
 		fclose(f);
 	}
 }

@@ -329,10 +329,11 @@ static void test_film_states(void **state)
 		assert_int_equal(vv_mkdirs(run[k].dir), 0);
 		char name[64], *text = malloc(1 << 16);
 		assert_non_null(text);
-		size_t at = (size_t)snprintf(text, 1 << 16, "t,pixx,piyy,es,ep\n");
+		size_t at = (size_t)snprintf(text, 1 << 16, "t,pixx,piyy,es,ep,n_surf\n");
 		for (int q = 0; q <= 250; q++)  /* pixx carries the stress, es + ep the energy */
-			at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,%.12g,0,%.12g,%.12g\n", 0.01 * q,
-					       -stress[k] * 2 * Lx, 0.75 * energy * 2 * Lx, 0.25 * energy * 2 * Lx);
+			at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,%.12g,0,%.12g,%.12g,%d\n", 0.01 * q,
+					       -stress[k] * 2 * Lx, 0.75 * energy * 2 * Lx, 0.25 * energy * 2 * Lx,
+					       90 + 2 * k);
 		snprintf(name, sizeof name, "s%d/series.csv", k + 1);
 		tmp_write(name, text);
 		free(text);
@@ -349,9 +350,12 @@ static void test_film_states(void **state)
 	assert_non_null(ex);
 	assert_int_equal((int)en->n, 2);
 	assert_int_equal((int)ex->n, 2);
+	const struct vv_item *sp = vv_get(&b, "surface_particles_per_length_k");
+	assert_non_null(sp);
 	for (int k = 0; k < 2; k++) {
 		assert_true(fabs(en->a[k] - energy) < 1e-9);
 		assert_true(fabs(ex->a[k] - (stress[k] - energy)) < 1e-9);
+		assert_true(fabs(sp->a[k] - (90 + 2 * k) / (2 * Lx)) < 1e-9);
 	}
 	vv_bench_free(&b);
 	free(ck.c);

@@ -22,7 +22,7 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	if (!(Lx > 0))
 		return mpf_fail(err, MPF_EINPUT, "%s: method film needs periodic_x", vc->path);
 	double errk[VV_MAX_REAL], en[VV_MAX_REAL], ene[VV_MAX_REAL], drift[VV_MAX_REAL], still[VV_MAX_REAL];
-	double ex[VV_MAX_REAL];
+	double ex[VV_MAX_REAL], spl[VV_MAX_REAL];
 	int K = 0, st;
 	FILE *f = vv_data_open(datadir, vc->data_name, "_film.csv", err);
 	if (!f)
@@ -35,16 +35,18 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 		if (r->extra || !r->ok || K == VV_MAX_REAL)
 			continue;
 		struct data_series s;
-		const char *names[] = { "t", "pixx", "piyy", "es", "ep" };
-		const double *col[5];
-		if ((st = vv_series_cols(r, &s, names, col, 5, err))) {
+		const char *names[] = { "t", "pixx", "piyy", "es", "ep", "n_surf" };
+		const double *col[6];
+		if ((st = vv_series_cols(r, &s, names, col, 6, err))) {
 			fclose(f);
 			return st;
 		}
 		double *stress = calloc(s.n, sizeof *stress), *energy = calloc(s.n, sizeof *energy);
-		if (!stress || !energy) {
+		double *dens = calloc(s.n, sizeof *dens);
+		if (!stress || !energy || !dens) {
 			free(stress);
 			free(energy);
+			free(dens);
 			data_series_free(&s);
 			fclose(f);
 			return mpf_fail(err, MPF_ENOMEM, "out of memory");
@@ -52,12 +54,15 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 		for (size_t k = 0; k < s.n; k++) {
 			stress[k] = (col[2][k] - col[1][k]) / (2 * Lx);
 			energy[k] = (col[3][k] + col[4][k]) / (2 * Lx);
+			dens[k] = col[5][k] / (2 * Lx);  /* surface particles per length of face */
 			fprintf(f, "%s,%.6g,%.9g,%.9g\n", r->variant, col[0][k], stress[k], energy[k]);
 		}
 		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
-		struct vv_tavg as, ae;
+		struct vv_tavg as, ae, ad;
 		int bad = vv_time_average(col[0], stress, s.n, t0, t1, &as) |
 			  vv_time_average(col[0], energy, s.n, t0, t1, &ae);
+		vv_time_average(col[0], dens, s.n, t0, t1, &ad);
+		spl[K] = bad ? NAN : ad.mean;
 		b->sigma_k[K] = b->run_sigma[i] = bad ? NAN : as.mean;
 		errk[K] = bad ? NAN : as.se;
 		en[K] = bad ? NAN : ae.mean;
@@ -68,6 +73,7 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 		K++;
 		free(stress);
 		free(energy);
+		free(dens);
 		data_series_free(&s);
 	}
 	fclose(f);
@@ -92,11 +98,21 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	vv_put_array(b, "sigma_err_k", errk, K);
 	vv_put_array(b, "surface_energy_k", en, K);
 	vv_put_array(b, "stress_minus_energy_k", ex, K);
+	vv_put_array(b, "surface_particles_per_length_k", spl, K);
 	vv_put_array(b, "stress_drift_k", drift, K);
 	vv_put_array(b, "settled", still, K);
 	vv_put_text(b, "sigma_err_note", "per run: block-averaged se of the time mean; over the realisations: "
 		    "se = sqrt(max(sd^2, rms se^2) / K)");
 	vv_equilibrium_report(vc, b, ck, "the stress", "realisations", K - nstill, K);
+	/* every realisation on its own: particles per length of face against stress, energy */
+	if (!(f = vv_data_open(datadir, vc->data_name, "_runs.csv", err)))
+		return err->code;
+	fprintf(f, "# %s: per realisation, averaged over the last %g: n_surf / (2 Lx) (mpf's surface flag, both\n"
+		"# faces), surface stress, surface energy\nrealisation,surface_per_length,stress,energy\n", vc->name,
+		vc->avg_window);
+	for (int k = 0; k < K; k++)
+		fprintf(f, "%d,%.6g,%.9g,%.9g\n", k + 1, spl[k], b->sigma_k[k], en[k]);
+	fclose(f);
 	char per[256] = "";
 	for (int k = 0; k < K && strlen(per) < sizeof per - 32; k++)
 		snprintf(per + strlen(per), sizeof per - strlen(per), "%s%.4f/%.4f", k ? " " : "", b->sigma_k[k], en[k]);

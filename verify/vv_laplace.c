@@ -20,7 +20,7 @@
 
 struct lap {
 	double R, vmax;
-	struct vv_tavg pm, p, pl, en;
+	struct vv_tavg pm, p, pl, en, ns;
 	int ok;
 };
 
@@ -62,9 +62,9 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			continue;
 		int ri = i / K, k = i % K;
 		struct data_series s;
-		const char *names[] = { "t", "p_int", "p_layer", "vmax", "pm_int", "es", "ep" };
-		const double *col[7];
-		if ((st = vv_series_cols(r, &s, names, col, 7, err)))
+		const char *names[] = { "t", "p_int", "p_layer", "vmax", "pm_int", "es", "ep", "n_surf" };
+		const double *col[8];
+		if ((st = vv_series_cols(r, &s, names, col, 8, err)))
 			return st;
 		struct lap *l = &L[ri][k];
 		l->R = sqrt(r->fluid * c->l0 * c->l0 / M_PI);
@@ -75,12 +75,22 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		}
 		for (size_t q = 0; q < s.n; q++)
 			epl[q] = (col[5][q] + col[6][q]) / (2 * M_PI * l->R);
+		double *spl = malloc(s.n * sizeof *spl);
+		if (!spl) {
+			free(epl);
+			data_series_free(&s);
+			return mpf_fail(err, MPF_ENOMEM, "out of memory");
+		}
+		for (size_t q = 0; q < s.n; q++)  /* surface particles per unit length */
+			spl[q] = col[7][q] / (2 * M_PI * l->R);
 		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
 		int bad = vv_time_average(col[0], col[4], s.n, t0, t1, &l->pm) |
 			  vv_time_average(col[0], col[1], s.n, t0, t1, &l->p) |
 			  vv_time_average(col[0], col[2], s.n, t0, t1, &l->pl) |
 			  vv_time_average(col[0], epl, s.n, t0, t1, &l->en);
+		vv_time_average(col[0], spl, s.n, t0, t1, &l->ns);
 		free(epl);
+		free(spl);
 		struct vv_tavg vm;
 		vv_time_average(col[0], col[3], s.n, t0, t1, &vm);
 		l->vmax = vm.mean;
@@ -90,12 +100,12 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	/* per radius: the realisations combined, for both measures */
 	double R[VV_MAX_RADII], pm[VV_MAX_RADII], em[VV_MAX_RADII], p6[VV_MAX_RADII], e6[VV_MAX_RADII];
 	double pl[VV_MAX_RADII], vm[VV_MAX_RADII], set[VV_MAX_RADII], drift[VV_MAX_RADII];
-	double en[VV_MAX_RADII], ensd[VV_MAX_RADII], ense[VV_MAX_RADII];
+	double en[VV_MAX_RADII], ensd[VV_MAX_RADII], ense[VV_MAX_RADII], ns[VV_MAX_RADII];
 	double chi2 = 0, chi2_6 = 0;
 	int dof = 0, dof6 = 0, nset = 0;
 	for (int i = 0; i < nr; i++) {
 		double a[VV_MAX_REAL], ae[VV_MAX_REAL], b6[VV_MAX_REAL], be[VV_MAX_REAL], d[VV_MAX_REAL];
-		double ek[VV_MAX_REAL], eke[VV_MAX_REAL];
+		double ek[VV_MAX_REAL], eke[VV_MAX_REAL], nk[VV_MAX_REAL];
 		double rr = 0, ll = 0, vv = 0;
 		int m = 0, allset = 1;
 		for (int k = 0; k < K; k++) {
@@ -107,6 +117,7 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			d[k] = l->ok ? l->pm.drift : NAN;
 			ek[k] = l->ok ? l->en.mean : NAN;
 			eke[k] = l->ok ? l->en.se : NAN;
+			nk[k] = l->ok ? l->ns.mean : NAN;
 			if (l->ok) {
 				rr += l->R;
 				ll += l->pl.mean;
@@ -139,6 +150,7 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		vv_combine(ek, eke, K, &me);
 		en[i] = me.mean;
 		ense[i] = me.se;
+		ns[i] = vv_mean(nk, K, NULL);
 		set[i] = allset;
 		nset += allset;
 	}
@@ -194,6 +206,7 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	vv_put(b, "energy_slope", fse ? NAN : fe.slope);
 	vv_put_array(b, "surface_energy_per_length", en, nr);
 	vv_put_array(b, "surface_energy_per_length_spread", ensd, nr);
+	vv_put_array(b, "surface_particles_per_length", ns, nr);
 	vv_put(b, "radii_settled", nset);
 	vv_put_array(b, "radii", R, nr);
 	vv_put_array(b, "p_in", p6, nr);
@@ -221,6 +234,19 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	for (int i = 0; i < nr; i++)
 		fprintf(f, "%.6g,%.6g,%.9g,%.4g,%.9g,%.4g,%d,%.4g,%.4g,%.9g,%.4g,%.9g\n", R[i], invR[i], p6[i], e6[i],
 			pl[i], c->settle_until, (int)set[i], vm[i], par[i], pm[i], em[i], en[i]);
+	fclose(f);
+	/* every run on its own: the surface's particles per length against its P_mech R and
+	   energy per length (README, Results: the stress follows the surface's density) */
+	if (!(f = vv_data_open(datadir, vc->data_name, "_runs.csv", err)))
+		return err->code;
+	fprintf(f, "# %s: per run, averaged over the last %g: n_surf / (2 pi R) (mpf's surface flag), P_mech R,\n"
+		"# (E_s + E_P) / (2 pi R); R = sqrt(N l0^2 / pi)\n"
+		"R,realisation,surface_per_length,p_mech_R,energy_per_length\n", vc->name, vc->avg_window);
+	for (int i = 0; i < nr; i++)
+		for (int k = 0; k < K; k++)
+			if (L[i][k].ok)
+				fprintf(f, "%.6g,%d,%.6g,%.9g,%.9g\n", L[i][k].R, k + 1, L[i][k].ns.mean,
+					L[i][k].pm.mean * L[i][k].R, L[i][k].en.mean);
 	fclose(f);
 	char pin[256] = "";
 	for (int i = 0; i < nr; i++)
