@@ -57,6 +57,24 @@ void write_sentences(FILE *f, struct ctx *c)
 		fprintf(f, " (our mechanical slope is %.2f times the paper's)", m.sigma / SIGMA_PAPER[B_PRESS]);
 	fputs(". Eq.~(6) reads high: in the relaxed drop's disordered bulk the many-body force does not vanish "
 	      "and Eq.~(6) omits the tension it carries (reproduction study).", f);
+	/* does P_mech R follow the surface's density (the radii in the order of density)? */
+	double dens[32], pmr[32];
+	int nd = jnums(jkey(bench(c, B_PRESS), "surface_particles_per_length"), dens, 32);
+	if (nd > 2 && jnums(jkey(bench(c, B_PRESS), "p_mech_times_R"), pmr, 32) == nd) {
+		int up = 0, down = 0;
+		for (int i = 0; i < nd; i++)
+			for (int j = 0; j < nd; j++)
+				if (dens[j] > dens[i]) {
+					up += pmr[j] > pmr[i];
+					down += pmr[j] < pmr[i];
+				}
+		fputs(" Ordered by their surface particles per length (Fig.~\\ref{fig:surface-density}), the radii's "
+		      "$P_\\mathrm{mech} R$ ", f);
+		if (down && !up)
+			fputs("fall monotonically: a drop's stress follows the density its surface froze with.", f);
+		else
+			fputs("are not monotone in it here, unlike the runs of 2026-12-17 (README, Results).", f);
+	}
 	macro_end(f);
 
 	macro_begin(f, "RiseSentence");
