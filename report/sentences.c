@@ -128,7 +128,7 @@ void write_sentences(FILE *f, struct ctx *c)
 				fputs(i ? (i + 1 < nr ? ", " : " and ") : "", f);
 				tex_num(f, pr[i], 2);
 			}
-			fputs("~m, against their mechanical $P_\\mathrm{in} R$ of Fig.~4.", f);
+			fputs("~m, against their mechanical $P_\\mathrm{in} R$ of Fig.~\\ref{fig:pressure}.", f);
 		}
 	} else
 		fputs("results.json has no film realisations with their energies.", f);
