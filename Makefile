@@ -203,6 +203,16 @@ $(O)/study/film_states/none_s%/run.json: verify/film.ini reference/table1.ini $(
 .PHONY: study-film-states
 study-film-states: $(FILM_STATES)
 	@sh verify/study/film_states.sh $(O)/study/film_states
+# issue 8: the drops' states: the R = 0.3 drop of the capillary-pressure benchmark, seeds 1
+# to 9 (1 to 3 are make verify's), about 300 s each
+DROP_STATE_SEEDS := 1 2 3 4 5 6 7 8 9
+DROP_STATES := $(DROP_STATE_SEEDS:%=$(O)/study/drop_states/R0.3_s%/run.json)
+$(O)/study/drop_states/R0.3_s%/run.json: verify/capillary_pressure.ini reference/table1.ini $(B)/mpf
+	@rm -rf $(dir $@)
+	OMP_NUM_THREADS=1 $(RUN) $(B)/mpf verify/capillary_pressure.ini --out $(dir $@) --quiet --set perturb=1e-09 --set seed=$* --set fluid_disk=0,0,0.3
+.PHONY: study-drop-states
+study-drop-states: $(DROP_STATES)
+	@sh verify/study/drop_states.sh $(O)/study/drop_states
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
 study-settling: $(B)/mpf
 	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling
