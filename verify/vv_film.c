@@ -81,17 +81,17 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	struct vv_mean m;
 	vv_combine(b->sigma_k, errk, K, &m);
 	vv_put_mean(b, &m);
-	double sde, E = vv_mean(en, K, &sde);
 	/* the energy route as an estimate with its standard error, by the same rule as the
 	   stress's (vv_combine): a regression observable of the gate */
 	struct vv_mean me;
 	vv_combine(en, ene, K, &me);
+	double E = me.mean;
 	int nstill = 0;
 	for (int k = 0; k < K; k++)
 		nstill += still[k] != 0;
 	vv_put(b, "surface_energy", E);
-	vv_put(b, "surface_energy_spread", sde);
-	vv_put(b, "sigma_energy", me.mean);
+	vv_put(b, "surface_energy_spread", me.sd);
+	vv_put(b, "sigma_energy", E);
 	vv_put(b, "sigma_energy_err", me.se);
 	vv_put(b, "length_x", Lx);
 	vv_put(b, "avg_window", vc->avg_window);

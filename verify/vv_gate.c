@@ -246,6 +246,17 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 	return MPF_OK;
 }
 
+/* One recorded estimate: k_se standard errors (every known source of scatter,
+   vv_combine), at most max_rel of the value; where the cap binds, the precision is
+   short of the target */
+static void record_estimate(FILE *f, const char *bench, const char *key, double v, double se, double kse,
+			    double mrel)
+{
+	double tol = kse * se, cap = mrel * fabs(v);
+	fprintf(f, "%s.%s = %.6g %.3g%s\n", bench, key, v, isfinite(tol) ? fmin(tol, cap) : cap,
+		isfinite(tol) && tol <= cap ? "" : "  # capped: k_se * se exceeds max_rel");
+}
+
 int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, const struct vv_bench *b,
 		   int nb, const struct vv_checks *ck)
 {
@@ -254,19 +265,12 @@ int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, con
 	if (isnan(k) || isnan(rel) || isnan(kse) || isnan(mrel))
 		return MPF_EINPUT;
 	fprintf(f, "[expected.%s]\n", subset);
-	/* sigma: k_se standard errors (every known source of scatter, vv_combine), at most
-	   max_rel of the value; where the cap binds, the precision is short of the target */
+	/* sigma, and the energy route where a benchmark has one, by the same rule */
 	for (int i = 0; i < nb; i++) {
-		double tol = kse * b[i].sigma_err, cap = mrel * fabs(b[i].sigma);
-		fprintf(f, "%s.sigma = %.6g %.3g%s\n", b[i].name, b[i].sigma, isfinite(tol) ? fmin(tol, cap) : cap,
-			isfinite(tol) && tol <= cap ? "" : "  # capped: k_se * se exceeds max_rel");
-		/* the energy route by the same rule */
+		record_estimate(f, b[i].name, "sigma", b[i].sigma, b[i].sigma_err, kse, mrel);
 		const struct vv_item *se = vv_get(&b[i], "sigma_energy"), *ee = vv_get(&b[i], "sigma_energy_err");
-		if (se) {
-			double v = se->v, t = kse * (ee ? ee->v : NAN), c = mrel * fabs(v);
-			fprintf(f, "%s.sigma_energy = %.6g %.3g%s\n", b[i].name, v, isfinite(t) ? fmin(t, c) : c,
-				isfinite(t) && t <= c ? "" : "  # capped: k_se * se exceeds max_rel");
-		}
+		if (se)
+			record_estimate(f, b[i].name, "sigma_energy", se->v, ee ? ee->v : NAN, kse, mrel);
 	}
 	for (size_t i = 0; i < ck->n; i++) {
 		const struct vv_check *c = &ck->c[i];

@@ -68,21 +68,16 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			return st;
 		struct lap *l = &L[ri][k];
 		l->R = sqrt(r->fluid * c->l0 * c->l0 / M_PI);
-		double *epl = malloc(s.n * sizeof *epl);
+		/* energy and surface particles per unit length, one allocation for both */
+		double *epl = malloc(2 * s.n * sizeof *epl), *spl = epl + s.n;
 		if (!epl) {
 			data_series_free(&s);
 			return mpf_fail(err, MPF_ENOMEM, "out of memory");
 		}
-		for (size_t q = 0; q < s.n; q++)
+		for (size_t q = 0; q < s.n; q++) {
 			epl[q] = (col[5][q] + col[6][q]) / (2 * M_PI * l->R);
-		double *spl = malloc(s.n * sizeof *spl);
-		if (!spl) {
-			free(epl);
-			data_series_free(&s);
-			return mpf_fail(err, MPF_ENOMEM, "out of memory");
-		}
-		for (size_t q = 0; q < s.n; q++)  /* surface particles per unit length */
 			spl[q] = col[7][q] / (2 * M_PI * l->R);
+		}
 		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
 		int bad = vv_time_average(col[0], col[4], s.n, t0, t1, &l->pm) |
 			  vv_time_average(col[0], col[1], s.n, t0, t1, &l->p) |
@@ -90,7 +85,6 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			  vv_time_average(col[0], epl, s.n, t0, t1, &l->en);
 		vv_time_average(col[0], spl, s.n, t0, t1, &l->ns);
 		free(epl);
-		free(spl);
 		struct vv_tavg vm;
 		vv_time_average(col[0], col[3], s.n, t0, t1, &vm);
 		l->vmax = vm.mean;
@@ -145,11 +139,11 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		pl[i] = m ? ll / m : NAN;
 		vm[i] = m ? vv / m : NAN;
 		drift[i] = vv_mean(d, K, NULL);
-		vv_mean(ek, K, &ensd[i]);
 		struct vv_mean me;
 		vv_combine(ek, eke, K, &me);
 		en[i] = me.mean;
 		ense[i] = me.se;
+		ensd[i] = me.sd;
 		ns[i] = vv_mean(nk, K, NULL);
 		set[i] = allset;
 		nset += allset;
