@@ -579,6 +579,115 @@ static void test_row(void **state)
 	assert_true(strncmp(out, "failed,energy,0.2,", 18) == 0);
 }
 
+/* about normal: the sum of 12 uniforms - 6 */
+static double normal(unsigned long long *r)
+{
+	double u = 0;
+	for (int k = 0; k < 12; k++) {
+		*r = *r * 6364136223846793005ULL + 1442695040888963407ULL;
+		u += (double)(*r >> 11) / 9007199254740992.0;
+	}
+	return u - 6.0;
+}
+
+/* The error-bar check across independent sets (vv_coverage.c): its arithmetic, its
+   expectation when the errors are right, and that it sees errors half as large. */
+static void test_coverage(void **state)
+{
+	(void)state;
+	int dof;
+	double x[3] = { 1, 2, 3 }, e[3] = { 1, 1, 1 };
+	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof) - 2.0) < 1e-15 && dof == 2);
+	e[2] = sqrt(7.0);   /* mean e^2 = 3 */
+	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof) - 2.0 / 3.0) < 1e-15);
+	assert_true(fabs(vv_coverage_expect(3, 3) - 1.5) < 1e-15);
+	assert_true(isnan(vv_coverage_expect(2, 2)) && isnan(vv_coverage_chi2(x, e, 1, &dof)));
+	/* the range right errors give: 3 sets of 3, one estimate: sqrt(F(2, 6) / 1.5) has
+	   its 5th and 95th percentiles at sqrt(0.0517 / 1.5) = 0.186 and sqrt(5.14 / 1.5) =
+	   1.85; six estimates narrow it about 1 */
+	double lo, hi, lo6, hi6;
+	int k3[6] = { 3, 3, 3, 3, 3, 3 };
+	assert_int_equal(vv_coverage_range(3, k3, 1, &lo, &hi), 0);
+	assert_true(fabs(lo - 0.186) < 0.02 && fabs(hi - 1.85) < 0.06);
+	assert_int_equal(vv_coverage_range(3, k3, 6, &lo6, &hi6), 0);
+	assert_true(lo6 > lo + 0.2 && hi6 < hi - 0.2 && lo6 < 1 && hi6 > 1);
+	assert_int_equal(vv_coverage_range(1, k3, 1, &lo, &hi), -1);
+	/* 2000 estimates, each 3 sets of 3 normal realisations reporting sd / sqrt(3): the
+	   pooled ratio is 1 (sd of the mean of 2000 F(2, 6) values: 3% of 1.5), and 2 when
+	   every set reports half its error */
+	unsigned long long r = 12345;
+	for (int half = 0; half < 2; half++) {
+		double chi2 = 0, expect = 0;
+		for (int q = 0; q < 2000; q++) {
+			for (int g = 0; g < 3; g++) {
+				double y[3], m = 0, v = 0;
+				for (int k = 0; k < 3; k++)
+					m += (y[k] = 5.0 + 0.1 * normal(&r)) / 3;
+				for (int k = 0; k < 3; k++)
+					v += (y[k] - m) * (y[k] - m) / 2;
+				x[g] = m;
+				e[g] = sqrt(v / 3) / (half ? 2 : 1);
+			}
+			chi2 += vv_coverage_chi2(x, e, 3, &dof);
+			expect += dof * vv_coverage_expect(3, 3);
+		}
+		double ratio = sqrt(chi2 / expect);
+		if (half)
+			assert_true(fabs(ratio - 2.0) < 0.1);
+		else
+			assert_true(fabs(ratio - 1.0) < 0.05);
+	}
+}
+
+/* vv_coverage on results files: rows, the pooled ratio, and errors naming the file */
+static void test_coverage_files(void **state)
+{
+	(void)state;
+	const char *p[3];
+	char name[32], text[512];
+	const double film[3] = { 0.070, 0.075, 0.080 }, en[3] = { 0.0651, 0.0652, 0.0653 };
+	for (int g = 0; g < 3; g++) {
+		snprintf(text, sizeof text,
+			 "{\"subset\": \"ci\", \"benchmarks\": {\"film\": {\"sigma\": %g, \"sigma_err\": 0.005,"
+			 " \"sigma_energy\": %g, \"sigma_energy_err\": 0.0001, \"sigma_realisations\": [1, 2, 3]}}}",
+			 film[g], en[g]);
+		snprintf(name, sizeof name, "r%d.json", g);
+		p[g] = strdup(tmp_write(name, text));
+	}
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	double pooled = 0;
+	struct mpf_error err = { 0 };
+	assert_int_equal(vv_coverage(p, 3, m, &pooled, &err), 0);
+	fclose(m);
+	/* film: sd 0.005, rms error 0.005: chi2 = 2, ratio sqrt(1 / 1.5); energy: sd 1e-4,
+	   chi2 2 again; pooled sqrt(4 / 6) */
+	assert_non_null(strstr(buf, "film.sigma,3,3,0.075,0.005,0.005,0.816,2.000,2,1.500,,"));
+	assert_non_null(strstr(buf, "film.sigma_energy,3,3,0.0652,0.0001,0.0001,0.816,2.000,2,1.500,,"));
+	assert_true(fabs(pooled - sqrt(4.0 / 6.0)) < 1e-12);
+	assert_non_null(strstr(buf, "pooled,3,,,,,0.816,4.000,4,1.500,1.5,"));
+	free(buf);
+	/* a set without the benchmark, another subset, too few sets */
+	const char *q[2] = { p[0], tmp_write("bad.json", "{\"subset\": \"ci\", \"benchmarks\": {}}") };
+	m = open_memstream(&buf, &len);
+	assert_int_not_equal(vv_coverage(q, 2, m, &pooled, &err), 0);
+	fclose(m);
+	free(buf);
+	assert_non_null(strstr(err.msg, "bad.json: no benchmark 'film'"));
+	q[1] = tmp_write("full.json", "{\"subset\": \"full\", \"benchmarks\": {}}");
+	err = (struct mpf_error){ 0 };
+	m = open_memstream(&buf, &len);
+	assert_int_not_equal(vv_coverage(q, 2, m, &pooled, &err), 0);
+	fclose(m);
+	free(buf);
+	assert_non_null(strstr(err.msg, "full.json: key 'subset' is 'full'"));
+	err = (struct mpf_error){ 0 };
+	assert_int_not_equal(vv_coverage(q, 1, stdout, &pooled, &err), 0);
+	for (int g = 0; g < 3; g++)
+		free((char *)p[g]);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -593,6 +702,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_row, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_menisci_rate, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_film_states, tmp_setup, tmp_teardown),
+		cmocka_unit_test(test_coverage),
+		cmocka_unit_test_setup_teardown(test_coverage_files, tmp_setup, tmp_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -20,8 +20,11 @@ static void usage(FILE *f)
 		"usage: vv plan CASE... [--subset full|ci] [--runs DIR] [--stamps DIR]\n"
 		"       vv judge CASE... [--subset full|ci] [--runs DIR] [--out FILE] [--paper FILE]\n"
 		"                [--gate FILE] [--record FILE]\n"
+		"       (plan and judge: [--first-seed N] [--realisations K], seeds N..N+K-1 instead of the\n"
+		"       case's 1..K; another first seed plans and judges no variants)\n"
 		"       vv row RUN_DIR [--measure film|laplace|period|none] [--window W] [--fit T0 T1]\n"
 		"                [--uref U] [--esigma S] | vv row --header\n"
+		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark.\n"
@@ -36,7 +39,16 @@ static void usage(FILE *f)
 		"       by --measure (film stress, laplace R P_mech, period fit of rx over [T0, T1]) with\n"
 		"       its error, averaged over the last W s; cost; dmin; nearest-neighbour spread;\n"
 		"       momentum drift against the speed U; area ratio; P_mech. --header: the columns.\n"
-		"Exit status: 0 ok, 1 the regression gate failed, 2 usage or input/output error.\n");
+		"coverage  are the errors of record right? Each RESULTS.json is the judgement of an\n"
+		"       independent set of realisations (disjoint seeds, one subset). Per estimate (each\n"
+		"       benchmark's sigma and sigma_energy): the scatter between the sets against the\n"
+		"       errors they report, chi2 = sum (x - mean)^2 / mean(err^2) over G - 1 dof, ratio\n"
+		"       sqrt(chi2 / dof / E), E = nu / (nu - 2), nu = G (K - 1), its expectation for right\n"
+		"       errors of K realisations a set (verify/vv_coverage.c); the pooled ratio, over every\n"
+		"       estimate, must lie within a factor %g either way. A CSV table to stdout\n"
+		"       (and to FILE with --out), the verdict to stderr; exit 1 when it fails.\n"
+		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
+		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
 
 static void provenance(struct json_object *o)
@@ -274,6 +286,56 @@ static int row_main(int argc, char **argv)
 	return 0;
 }
 
+static int coverage_main(int argc, char **argv)
+{
+	const char *paths[VV_COVERAGE_MAX], *csv = NULL;
+	int ng = 0;
+	for (int i = 2; i < argc; i++) {
+		if (!strcmp(argv[i], "--out") && i + 1 < argc)
+			csv = argv[++i];
+		else if (argv[i][0] == '-') {
+			fprintf(stderr, "vv coverage: unknown option '%s' (vv --help)\n", argv[i]);
+			return 2;
+		} else if (ng < VV_COVERAGE_MAX)
+			paths[ng++] = argv[i];
+		else {
+			fprintf(stderr, "vv coverage: at most %d results files\n", VV_COVERAGE_MAX);
+			return 2;
+		}
+	}
+	struct mpf_error err = { 0 };
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	double pooled = NAN;
+	int st = m ? vv_coverage(paths, ng, m, &pooled, &err) : mpf_fail(&err, MPF_ENOMEM, "out of memory");
+	if (m)
+		fclose(m);
+	if (st) {
+		fprintf(stderr, "vv coverage: %s\n", err.msg);
+		free(buf);
+		return 2;
+	}
+	fputs(buf, stdout);
+	if (csv) {
+		char tmp[4096];
+		snprintf(tmp, sizeof tmp, "%s.tmp", csv);
+		FILE *f = fopen(tmp, "w");
+		int ok = f && fputs(buf, f) >= 0;
+		ok = f && !fclose(f) && ok && !rename(tmp, csv);
+		if (!ok) {
+			fprintf(stderr, "vv coverage: %s: cannot write (%s)\n", csv, strerror(errno));
+			free(buf);
+			return 2;
+		}
+	}
+	free(buf);
+	int pass = pooled <= VV_ERRBAR_FACTOR && pooled >= 1.0 / VV_ERRBAR_FACTOR;
+	fprintf(stderr, "vv coverage: %d sets: the sets scatter %.2f times the errors they report (1 when right; limit: a factor %g either way): %s\n",
+		ng, pooled, VV_ERRBAR_FACTOR, pass ? "PASS" : "FAIL");
+	return pass ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
 	if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
@@ -282,20 +344,23 @@ int main(int argc, char **argv)
 	}
 	if (!strcmp(argv[1], "row"))
 		return row_main(argc, argv);
+	if (!strcmp(argv[1], "coverage"))
+		return coverage_main(argc, argv);
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge or row)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row or coverage)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";
 	const char *out = "out/results.json", *paper_path = "reference/paper.ini", *gate_path = "reference/gate.ini";
-	const char *record = NULL;
+	const char *record = NULL, *first_s = NULL, *real_s = NULL;
 	int nc = 0;
 	for (int i = 2; i < argc; i++) {
 		const char **opt = !strcmp(argv[i], "--subset") ? &subset : !strcmp(argv[i], "--runs") ? &root
 			: !strcmp(argv[i], "--stamps") ? &stamps : !strcmp(argv[i], "--out") ? &out
 			: !strcmp(argv[i], "--paper") ? &paper_path : !strcmp(argv[i], "--gate") ? &gate_path
-			: !strcmp(argv[i], "--record") ? &record : NULL;
+			: !strcmp(argv[i], "--record") ? &record : !strcmp(argv[i], "--first-seed") ? &first_s
+			: !strcmp(argv[i], "--realisations") ? &real_s : NULL;
 		if (opt && i + 1 < argc)
 			*opt = argv[++i];
 		else if (argv[i][0] == '-' || nc == MAX_CASES) {
@@ -306,6 +371,16 @@ int main(int argc, char **argv)
 	}
 	if (!nc) {
 		fprintf(stderr, "vv: no case files\n");
+		return 2;
+	}
+	long first = 1, nreal = 0;
+	char *end;
+	if (first_s && ((first = strtol(first_s, &end, 10)) < 1 || first > 1000000 || *end || end == first_s)) {
+		fprintf(stderr, "vv: --first-seed '%s': not an integer from 1 to 1000000\n", first_s);
+		return 2;
+	}
+	if (real_s && ((nreal = strtol(real_s, &end, 10)) < 1 || nreal > VV_MAX_REAL || *end || end == real_s)) {
+		fprintf(stderr, "vv: --realisations '%s': not an integer from 1 to %d\n", real_s, VV_MAX_REAL);
 		return 2;
 	}
 	struct mpf_error err = { 0 };
@@ -319,9 +394,13 @@ int main(int argc, char **argv)
 		fprintf(stderr, "vv: out of memory\n");
 		goto done;
 	}
-	for (int c = 0; c < nc; c++)
+	for (int c = 0; c < nc; c++) {
 		if (vv_case_load(&vc[c], files[c], subset, &err))
 			goto fail;
+		vc[c].first_seed = (int)first;
+		if (nreal)
+			vc[c].realisations = (int)nreal;
+	}
 	if (plan) {
 		rc = vv_plan(stdout, vc, nc, root, stamps, &err) ? 2 : 0;
 		if (rc)

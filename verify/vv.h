@@ -18,7 +18,7 @@
 #endif
 
 #define VV_MAX_RADII 16
-#define VV_MAX_REAL 8
+#define VV_MAX_REAL 12
 #define VV_MAX_VARIANTS 4
 #define VV_MAX_SETS 12
 #define VV_MAX_RUNS (VV_MAX_RADII * VV_MAX_REAL + VV_MAX_VARIANTS)
@@ -41,6 +41,7 @@ struct vv_case {
 	char known[8][256];            /* "check text": why a check is known to fail */
 	int nknown;
 	int realisations;
+	int first_seed;                /* realisation k has seed first_seed + k - 1 (vv --first-seed; 1) */
 	double perturb;                /* round-off perturbation of the sites, units of l0 */
 	double radii[VV_MAX_RADII];    /* disk radii (fluid_disk = cx cy R); none: one run */
 	int nradii;
@@ -59,6 +60,7 @@ struct vv_run {
 	char variant[96], dir[640];
 	double radius;                 /* NAN when the case has no radii */
 	int seed, extra;               /* extra: 1 + index of the variant, 0 for a realisation */
+	int k;                         /* realisation 1..K (a variant: 1, the realisation it copies) */
 	char sets[VV_MAX_SETS + 5][160];  /* run_sets: up to 5, then the variant's */
 	int nsets;
 	int found, ok;                 /* run.json read; status ok and t reached t_end */
@@ -258,4 +260,20 @@ struct vv_row_opts {
 };
 extern const char vv_row_header[];
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
+
+/* --- are the errors of record right? (vv_coverage.c) --- */
+#define VV_COVERAGE_MAX 16
+/* sum_g (x_g - mean)^2 / mean(e_g^2) over g sets; dof = g - 1 (NaN for g < 2), and
+   its expectation per dof when each e_g^2 is sd^2 / k of k realisations: nu / (nu - 2),
+   nu = g (k - 1) (NaN for nu <= 2) */
+double vv_coverage_expect(int g, int k);
+double vv_coverage_chi2(const double *x, const double *e, int g, int *dof);
+/* The 5th and 95th percentiles of the pooled ratio when the errors are right: q
+   estimates, each of g sets of k[j] normal realisations reporting sd / sqrt(k[j]);
+   20,000 draws of a fixed generator. 0, or -1 (out of memory, g or q out of range). */
+int vv_coverage_range(int g, const int *k, int q, double *lo, double *hi);
+/* Reads g results.json files (independent sets of realisations), writes one CSV row per
+   estimate and a pooled row to out; *pooled = sqrt(sum chi2 / sum dof expect). */
+int vv_coverage(const char *const *paths, int g, FILE *out, double *pooled, struct mpf_error *err);
+
 #endif

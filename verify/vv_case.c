@@ -283,24 +283,28 @@ int vv_case_runs(const struct vv_case *vc, const char *root, struct vv_run *runs
 	char tsuf[32] = "";
 	if (vc->t_end != vc->c.t_end)
 		snprintf(tsuf, sizeof tsuf, "_t%g", vc->t_end);
-	int n = 0, nr = vc->nradii ? vc->nradii : 1;
+	int n = 0, nr = vc->nradii ? vc->nradii : 1, first = vc->first_seed > 0 ? vc->first_seed : 1;
 	for (int i = 0; i < nr; i++)
 		for (int k = 1; k <= vc->realisations; k++, n++) {
 			struct vv_run *r = &runs[n];
 			memset(r, 0, sizeof *r);
 			r->radius = vc->nradii ? vc->radii[i] : NAN;
-			r->seed = k;
+			r->k = k;
+			r->seed = first + k - 1;
 			char rad[40] = "";
 			if (vc->nradii)
 				snprintf(rad, sizeof rad, "R%g_", r->radius);
-			snprintf(r->variant, sizeof r->variant, "%ss%d%s", rad, k, tsuf);
-			run_sets(r, vc, r->radius, k);
+			snprintf(r->variant, sizeof r->variant, "%ss%d%s", rad, r->seed, tsuf);
+			run_sets(r, vc, r->radius, r->seed);
 		}
-	for (int v = 0; v < vc->nvariants; v++, n++) {
+	/* the variants copy realisation 1 of the case's own seeds; another set of seeds
+	   (vv --first-seed, for the error-bar study) has none */
+	for (int v = 0; v < (first == 1 ? vc->nvariants : 0); v++, n++) {
 		struct vv_run *r = &runs[n];
 		memset(r, 0, sizeof *r);
 		r->radius = vc->nradii ? vc->radii[0] : NAN;
 		r->seed = 1;
+		r->k = 1;
 		r->extra = v + 1;
 		snprintf(r->variant, sizeof r->variant, "%s_s1%s", vc->variant[v].name, tsuf);
 		run_sets(r, vc, r->radius, 1);

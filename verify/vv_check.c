@@ -131,7 +131,7 @@ static int kernel_checks(const struct vv_case *vc, const struct vv_run *runs, in
 	w.interior = 0;
 	long nmin = -1;
 	for (int i = 0; i < nruns; i++) {
-		if (runs[i].extra || runs[i].seed != 1)
+		if (runs[i].extra || runs[i].k != 1)
 			continue;  /* one lattice per radius */
 		int st = lattice_check(vc, &runs[i], &L, err);
 		if (st)
@@ -328,9 +328,9 @@ static void galilean_check(const struct vv_case *vc, const struct vv_run *runs, 
 	char want[64];
 	snprintf(want, sizeof want, "%s_s1", vc->galilean);
 	for (int i = 0; i < nruns; i++) {
-		if (!runs[i].extra && runs[i].seed == 1 && !r1)
+		if (!runs[i].extra && runs[i].k == 1 && !r1)
 			r1 = &runs[i];
-		if (!runs[i].extra && runs[i].seed == 2 && !r2)
+		if (!runs[i].extra && runs[i].k == 2 && !r2)
 			r2 = &runs[i];
 		if (runs[i].extra && strncmp(runs[i].variant, want, strlen(want)) == 0)
 			rt = &runs[i];
@@ -353,7 +353,7 @@ static int es_final_check(const struct vv_case *vc, const struct vv_run *runs, i
 {
 	const struct vv_run *r = NULL;
 	for (int i = 0; i < nruns; i++)
-		if (!runs[i].extra && runs[i].seed == 1 && runs[i].found)
+		if (!runs[i].extra && runs[i].k == 1 && runs[i].found)
 			r = &runs[i];  /* the last radius: the largest drop as listed */
 	char nm[96], path[700];
 	name_of(nm, sizeof nm, vc, "es_final");
