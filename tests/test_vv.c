@@ -213,6 +213,17 @@ static void test_case_runs(void **state)
 	assert_string_equal(runs[3].sets[3], "t_end=1.5");
 	assert_string_equal(runs[3].sets[4], "snapshot_every=0.05");
 	assert_int_equal(runs[3].nsets, 5);
+	assert_int_equal(runs[3].k, 2);
+	/* another set of seeds (vv --first-seed 4 --realisations 3): s4 to s6, no variant */
+	vc.first_seed = 4;
+	vc.realisations = 3;
+	assert_int_equal(vv_case_runs(&vc, "out", runs, &n, &err), MPF_OK);
+	assert_int_equal(n, 2 * 3);
+	assert_string_equal(runs[4].variant, "R0.2_s5_t1.5");
+	assert_string_equal(runs[4].sets[1], "seed=5");
+	assert_int_equal(runs[4].seed, 5);
+	assert_int_equal(runs[4].k, 2);
+	assert_int_equal(runs[5].extra, 0);
 	assert_int_not_equal(vv_case_load(&vc, path, "most", &err), MPF_OK);
 }
 
