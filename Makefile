@@ -256,15 +256,26 @@ bench-scale: $(B)/mpf
 ifneq ($(filter gate-ci,$(MAKECMDGOALS)),)
 VV_SUBSET := ci
 endif
+# `make -j2 study-error-bars` (issue 8, are the errors of record right?): the CI subset
+# for seeds 1 to 9, the same targets as gate-ci's for seeds 1 to 3
+ifneq ($(filter study-error-bars,$(MAKECMDGOALS)),)
+VV_SUBSET := ci
+VV_PLAN_OPTS := --realisations 9
+endif
 VV_SUBSET ?= full
 VV_CASES  := $(wildcard verify/*.ini)
-VV_MK     := $(B)/runs-$(VV_SUBSET).mk
+VV_MK     := $(B)/runs-$(VV_SUBSET)$(if $(VV_PLAN_OPTS),-r9).mk
 $(VV_MK): $(VV_CASES) $(wildcard reference/*.ini) $(B)/vv
-	$(B)/vv plan $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --stamps $(B)/stamps > $@.tmp
+	$(B)/vv plan $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --stamps $(B)/stamps $(VV_PLAN_OPTS) > $@.tmp
 	@mv $@.tmp $@
-ifneq ($(filter verify verify-% gate-ci,$(MAKECMDGOALS)),)
+ifneq ($(filter verify verify-% gate-ci study-error-bars,$(MAKECMDGOALS)),)
 -include $(VV_MK)
 endif
+# Judged in three independent sets (seeds 1-3, 4-6, 7-9); `vv coverage` sets the scatter
+# between the sets against the errors they report (out/study/error_bars/coverage.csv)
+.PHONY: study-error-bars
+study-error-bars: $(B)/vv $(VV_RUNS)
+	@sh verify/study/error_bars.sh $(B) $(O)/runs $(O)/study/error_bars
 .PHONY: gate-ci
 # The report is written after the judgement whatever it says (a failed gate shows in
 # red on page one); the judge's exit status is the target's.
