@@ -212,6 +212,74 @@ static void consistency(FILE *f, const struct ctx *c)
 	macro_end(f);
 }
 
+/* The errors of record against the scatter between independent sets of realisations
+   (make study-error-bars, vv coverage: OUT/study/error_bars/coverage.csv): a table and
+   the pooled verdict, or "not yet run". */
+static void coverage(FILE *f, const struct ctx *c)
+{
+	char p[PATHLEN + 64];
+	sfmt(p, sizeof p, "%s/study/error_bars/coverage.csv", c->out);
+	struct data_text t = { 0 };
+	struct mpf_error e = { 0 };
+	int have = exists(p) && !data_text_read(p, &t, &e);
+	int ce = data_text_col(&t, "estimate"), cm = data_text_col(&t, "mean"), cs = data_text_col(&t, "sd_between_sets"),
+	    cr = data_text_col(&t, "rms_reported_error"), cq = data_text_col(&t, "ratio"), cg = data_text_col(&t, "sets"),
+	    cl = data_text_col(&t, "limit"), c5 = data_text_col(&t, "ratio_p5_if_right"),
+	    c95 = data_text_col(&t, "ratio_p95_if_right");
+	macro_begin(f, "ErrBarCoverage");
+	if (!have || ce < 0 || cq < 0 || !t.n) {
+		fputs("Not yet run (\\texttt{make -j2 study-error-bars}", f);
+		if (exists(p)) {
+			fputs(": ", f);
+			tex_text(f, e.msg[0] ? e.msg : "coverage.csv has no rows or no columns estimate and ratio");
+		}
+		fputs(").", f);
+	} else {
+		fputs("\\par\\begin{tabular}{@{}lrrrrr@{}}\\toprule estimate & mean & sd between sets & rms error reported & "
+		      "ratio & right errors: 90\\,\\% \\\\\\midrule\n", f);
+		size_t pooled = t.n;
+		for (size_t i = 0; i < t.n; i++) {
+			if (!strcmp(data_text_get(&t, i, ce), "pooled")) {
+				pooled = i;
+				continue;
+			}
+			fputs("\\texttt{", f);
+			tex_text(f, data_text_get(&t, i, ce));
+			fputs("} & ", f);
+			tex_num(f, data_text_num(&t, i, cm), 4);
+			fputs(" & ", f);
+			tex_num(f, data_text_num(&t, i, cs), 2);
+			fputs(" & ", f);
+			tex_num(f, data_text_num(&t, i, cr), 2);
+			fputs(" & ", f);
+			tex_num(f, data_text_num(&t, i, cq), 2);
+			fputs(" & ", f);
+			tex_num(f, data_text_num(&t, i, c5), 2);
+			fputs("--", f);
+			tex_num(f, data_text_num(&t, i, c95), 2);
+			fputs(" \\\\\n", f);
+		}
+		fputs("\\bottomrule\\end{tabular}\\par ", f);
+		if (pooled < t.n) {
+			double q = data_text_num(&t, pooled, cq), lim = data_text_num(&t, pooled, cl);
+			int pass = q <= lim && q >= 1 / lim;
+			fputs("Pooled over the estimates, from ", f);
+			tex_text(f, data_text_get(&t, pooled, cg));
+			fputs(" sets, the sets scatter ", f);
+			tex_num(f, q, 2);
+			fputs(" times the errors they report (right errors of this design give ", f);
+			tex_num(f, data_text_num(&t, pooled, c5), 2);
+			fputs(" to ", f);
+			tex_num(f, data_text_num(&t, pooled, c95), 2);
+			fputs(" in 90\\,\\% of cases; limit: a factor ", f);
+			tex_num(f, lim, 2);
+			fprintf(f, " either way): %s.", pass ? "\\textcolor{okgreen}{pass}" : "\\textcolor{red}{fail}");
+		}
+	}
+	macro_end(f);
+	data_text_free(&t);
+}
+
 /* The pooled check of the error bars (verify/vv.c, all.error_bars) and its inputs. */
 static void error_bars(FILE *f, const struct ctx *c)
 {
@@ -233,6 +301,7 @@ static void error_bars(FILE *f, const struct ctx *c)
 	fprintf(f, "\\newcommand\\ErrBarDof{%d}\n", dof);
 	/* sqrt(chi2 / dof) of right error bars scatters by about 1 / sqrt(2 dof) */
 	macro_num(f, "ErrBarNoise", dof ? 1 / sqrt(2.0 * dof) : NAN, 2);
+	coverage(f, c);
 }
 
 void write_compare(FILE *f, struct ctx *c)

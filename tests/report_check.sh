@@ -10,7 +10,9 @@
 #   - the four benchmarks of issue 8 (the film, the mechanical capillary measure beside
 #     Eq. (6), honest error bars, the consistency gate) passing and failing: page one
 #     gives the consistency verdict, the four sigmas with their standard errors, and
-#     per benchmark what matches the paper; missing keys print as n/a
+#     per benchmark what matches the paper; missing keys print as n/a; the error bars
+#     against the scatter between sets of realisations (study/error_bars/coverage.csv),
+#     and "not yet run" without it
 # Prints "ok - ..." / "not ok - ..." per check; exits 1 if any failed. About 30 s.
 # KEEP=1 keeps the folder; REPORT_CHECK_DIR=DIR uses (and keeps) a fixed one.
 if [ $# -ne 1 ]; then
@@ -316,6 +318,10 @@ check "an empty output folder: the report still builds" test "$rc" -eq 0 -a -s "
 C=$tmp/consistent
 make_out "$C"
 results4 true 0.1050 1.173 > "$C/results.json"
+mkdir -p "$C/study/error_bars"
+printf '%s\n' estimate,sets,realisations,mean,sd_between_sets,rms_reported_error,ratio,chi2,dof,expected_chi2_per_dof,limit,ratio_p5_if_right,ratio_p95_if_right \
+	film.sigma,3,3,0.075,0.005,0.005,0.816,2.000,2,1.500,,0.186,1.85 pooled,3,,,,,0.816,2.000,2,1.500,1.5,0.186,1.85 \
+	> "$C/study/error_bars/coverage.csv"
 build "$C"
 rc=$?
 check "four benchmarks: figures and report build" test "$rc" -eq 0 -a -s "$C/report.pdf"
@@ -342,6 +348,9 @@ check "page one gives the pooled error-bar check" has "$p" "scatter 1 times what
 all=$(pdftotext -layout "$C/report.pdf" - 2> /dev/null | tr -s ' \n' ' ')
 check "the error-bar section says how each bar is computed" has "$all" "How the error bars are computed" \
 	"Flyvbjerg and Petersen" "statistical inefficiency" "Birge ratio" "all.error_bars"
+check "the error-bar section gives the sets' coverage table and its verdict" has "$all" \
+	"Are the errors of record right?" "film.sigma 0.075 0.005 0.005 0.82 0.19–1.9" "from 3 sets, the sets scatter 0.82 times" \
+	"give 0.19 to 1.9 in 90 % of cases" "a factor 1.5 either way): pass"
 check "the pressure figure says the mechanical pressure is the measure of record" has "$all" \
 	"The mechanical (virial) pressure is the measure of record; the paper’s Eq. (6) pressure is shown beside it"
 check "the pressure figure is made from p_mech and p_in" test -s "$C/figures/fig4_pressure.pdf"
@@ -358,6 +367,8 @@ check "inconsistent, keys missing: the report still builds" test "$rc" -eq 0 -a 
 p=$(page1 "$X")
 check "page one says the consistency gate FAILed, with its ratio and reason" has "$p" \
 	"Consistency gate: FAIL" "film is 1.65 against at most 1.25" "film: a synthetic failure"
+all=$(pdftotext -layout "$X/report.pdf" - 2> /dev/null | tr -s ' \n' ' ')
+check "no coverage.csv: the error-bar section says not yet run" has "$all" "Not yet run (make -j2 study-error-bars)"
 check "missing keys print as n/a" has "$p" "period 1.252 s" "σhalf gaps = n/a" "surface energy (Es + EP )/(2Lx ) = n/a"
 check "inconsistent: no nan or inf reaches values.tex" sh -c "! grep -qiwE 'nan|inf' '$X/report/values.tex'"
 
