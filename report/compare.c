@@ -275,6 +275,23 @@ static void coverage(FILE *f, const struct ctx *c)
 			tex_num(f, lim, 2);
 			fprintf(f, " either way): %s.", pass ? "\\textcolor{okgreen}{pass}" : "\\textcolor{red}{fail}");
 		}
+		/* the estimates whose ratio alone lies outside the range right errors give */
+		for (int side = 0; side < 2; side++) {
+			fputs(side ? " Above the 95th percentile (errors too small): " : " Below the 5th percentile (errors larger than the scatter): ", f);
+			int n = 0;
+			for (size_t i = 0; i < t.n; i++) {
+				double q = data_text_num(&t, i, cq), lo = data_text_num(&t, i, c5), hi = data_text_num(&t, i, c95);
+				if (i == pooled || !(side ? q > hi : q < lo))
+					continue;
+				fputs(n++ ? ", " : "", f);
+				fputs("\\texttt{", f);
+				tex_text(f, data_text_get(&t, i, ce));
+				fputs("} (", f);
+				tex_num(f, q, 2);
+				fputs(")", f);
+			}
+			fputs(n ? "." : "none.", f);
+		}
 	}
 	macro_end(f);
 	data_text_free(&t);

@@ -320,7 +320,8 @@ make_out "$C"
 results4 true 0.1050 1.173 > "$C/results.json"
 mkdir -p "$C/study/error_bars"
 printf '%s\n' estimate,sets,realisations,mean,sd_between_sets,rms_reported_error,ratio,chi2,dof,expected_chi2_per_dof,limit,ratio_p5_if_right,ratio_p95_if_right \
-	film.sigma,3,3,0.075,0.005,0.005,0.816,2.000,2,1.500,,0.186,1.85 pooled,3,,,,,0.816,2.000,2,1.500,1.5,0.186,1.85 \
+	film.sigma,3,3,0.075,0.005,0.005,0.816,2.000,2,1.500,,0.186,1.85 \
+	capillary_pressure.sigma,3,3,0.147,0.0016,0.0096,0.137,0.056,2,1.500,,0.181,1.859 pooled,3,,,,,0.816,2.000,2,1.500,1.5,0.186,1.85 \
 	> "$C/study/error_bars/coverage.csv"
 build "$C"
 rc=$?
@@ -350,7 +351,8 @@ check "the error-bar section says how each bar is computed" has "$all" "How the 
 	"Flyvbjerg and Petersen" "statistical inefficiency" "Birge ratio" "all.error_bars"
 check "the error-bar section gives the sets' coverage table and its verdict" has "$all" \
 	"Are the errors of record right?" "film.sigma 0.075 0.005 0.005 0.82 0.19–1.9" "from 3 sets, the sets scatter 0.82 times" \
-	"give 0.19 to 1.9 in 90 % of cases" "a factor 1.5 either way): pass"
+	"give 0.19 to 1.9 in 90 % of cases" "a factor 1.5 either way): pass" \
+	"Below the 5th percentile (errors larger than the scatter): capillary_pressure.sigma (0.14)." "Above the 95th percentile (errors too small): none."
 check "the pressure figure says the mechanical pressure is the measure of record" has "$all" \
 	"The mechanical (virial) pressure is the measure of record; the paper’s Eq. (6) pressure is shown beside it"
 check "the pressure figure is made from p_mech and p_in" test -s "$C/figures/fig4_pressure.pdf"
