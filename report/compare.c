@@ -294,6 +294,24 @@ static void coverage(FILE *f, const struct ctx *c)
 		}
 	}
 	macro_end(f);
+	/* page one: the pooled verdict in a line */
+	macro_begin(f, "ErrBarCoverageShort");
+	size_t i = 0;
+	while (have && ce >= 0 && i < t.n && strcmp(data_text_get(&t, i, ce), "pooled"))
+		i++;
+	if (!have || ce < 0 || i >= t.n)
+		fputs("not yet run (\\texttt{make -j2 study-error-bars}).", f);
+	else {
+		double q = data_text_num(&t, i, cq), lim = data_text_num(&t, i, cl);
+		fputs("the sets scatter ", f);
+		tex_num(f, q, 2);
+		fputs(" times the errors they report (limit: a factor ", f);
+		tex_num(f, lim, 2);
+		fprintf(f, " either way), %s.", q <= lim && q >= 1 / lim ? "\\textcolor{okgreen}{pass}"
+					     : q < 1 ? "\\textcolor{red}{fail}: errors larger than the scatter"
+						     : "\\textcolor{red}{fail}: errors smaller than the scatter");
+	}
+	macro_end(f);
 	data_text_free(&t);
 }
 

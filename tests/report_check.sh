@@ -345,7 +345,9 @@ check "rise: h1 - h2 against the paper's, half-gap and fitted-radii sigmas" has 
 	"h1 − h2 = 0.549 m" "against the paper’s 0.54 m (+2 %: matches within 10 %)" "= 0.0412 N/m" \
 	"R1 = 0.0183, R2 = 0.0951 m give σ = 0.111 ± 0.0062"
 check "film: surface stress against surface energy" has "$p" "= 0.0781 N/m" "stress / energy 1.34"
-check "page one gives the pooled error-bar check" has "$p" "scatter 1 times what their errors say over 16 degrees"
+check "page one gives the pooled error-bar check" has "$p" "1 times what their within-run errors say over 16 degrees"
+check "page one gives the coverage across sets of seeds" has "$p" \
+	"the errors of record against independent sets of seeds: the sets scatter 0.82 times the errors they report (limit: a factor 1.5 either way), pass."
 all=$(pdftotext -layout "$C/report.pdf" - 2> /dev/null | tr -s ' \n' ' ')
 check "the error-bar section says how each bar is computed" has "$all" "How the error bars are computed" \
 	"Flyvbjerg and Petersen" "statistical inefficiency" "Birge ratio" "all.error_bars"
@@ -371,6 +373,7 @@ check "page one says the consistency gate FAILed, with its ratio and reason" has
 	"Consistency gate: FAIL" "film is 1.65 against at most 1.25" "film: a synthetic failure"
 all=$(pdftotext -layout "$X/report.pdf" - 2> /dev/null | tr -s ' \n' ' ')
 check "no coverage.csv: the error-bar section says not yet run" has "$all" "Not yet run (make -j2 study-error-bars)"
+check "no coverage.csv: page one says not yet run" has "$p" "independent sets of seeds: not yet run (make -j2 study-error-bars)."
 check "missing keys print as n/a" has "$p" "period 1.252 s" "σhalf gaps = n/a" "surface energy (Es + EP )/(2Lx ) = n/a"
 check "inconsistent: no nan or inf reaches values.tex" sh -c "! grep -qiwE 'nan|inf' '$X/report/values.tex'"
 
