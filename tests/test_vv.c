@@ -61,17 +61,23 @@ static void test_combine(void **state)
 	assert_true(fabs(m.se - 1) < 1e-15);  /* sd = sqrt 2, se = sqrt(2 / 2) */
 }
 
-/* An AR(1) series y_i = 0.9 y_i-1 + e_i, e_i about normal (sum of 12 uniforms - 6),
-   continuing from the generator state r and the last value v. */
+/* about normal: the sum of 12 uniforms - 6 */
+static double normal(unsigned long long *r)
+{
+	double u = 0;
+	for (int k = 0; k < 12; k++) {
+		*r = *r * 6364136223846793005ULL + 1442695040888963407ULL;
+		u += (double)(*r >> 11) / 9007199254740992.0;
+	}
+	return u - 6.0;
+}
+
+/* An AR(1) series y_i = 0.9 y_i-1 + e_i, e_i about normal, continuing from the
+   generator state r and the last value v. */
 static void ar1(double *y, int n, unsigned long long *r, double *v)
 {
 	for (int i = 0; i < n; i++) {
-		double u = 0;
-		for (int k = 0; k < 12; k++) {
-			*r = *r * 6364136223846793005ULL + 1442695040888963407ULL;
-			u += (double)(*r >> 11) / 9007199254740992.0;
-		}
-		*v = 0.9 * *v + (u - 6.0);
+		*v = 0.9 * *v + normal(r);
 		y[i] = *v;
 	}
 }
@@ -590,17 +596,6 @@ static void test_row(void **state)
 	assert_true(strncmp(out, "failed,energy,0.2,", 18) == 0);
 }
 
-/* about normal: the sum of 12 uniforms - 6 */
-static double normal(unsigned long long *r)
-{
-	double u = 0;
-	for (int k = 0; k < 12; k++) {
-		*r = *r * 6364136223846793005ULL + 1442695040888963407ULL;
-		u += (double)(*r >> 11) / 9007199254740992.0;
-	}
-	return u - 6.0;
-}
-
 /* The error-bar check across independent sets (vv_coverage.c): its arithmetic, its
    expectation when the errors are right, and that it sees errors half as large. */
 static void test_coverage(void **state)
@@ -608,11 +603,13 @@ static void test_coverage(void **state)
 	(void)state;
 	int dof;
 	double x[3] = { 1, 2, 3 }, e[3] = { 1, 1, 1 };
-	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof) - 2.0) < 1e-15 && dof == 2);
+	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof, NULL, NULL, NULL) - 2.0) < 1e-15 && dof == 2);
 	e[2] = sqrt(7.0);   /* mean e^2 = 3 */
-	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof) - 2.0 / 3.0) < 1e-15);
+	double m, sd, rms;
+	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof, &m, &sd, &rms) - 2.0 / 3.0) < 1e-15);
+	assert_true(fabs(m - 2.0) < 1e-15 && fabs(sd - 1.0) < 1e-15 && fabs(rms - sqrt(3.0)) < 1e-15);
 	assert_true(fabs(vv_coverage_expect(3, 3) - 1.5) < 1e-15);
-	assert_true(isnan(vv_coverage_expect(2, 2)) && isnan(vv_coverage_chi2(x, e, 1, &dof)));
+	assert_true(isnan(vv_coverage_expect(2, 2)) && isnan(vv_coverage_chi2(x, e, 1, &dof, NULL, NULL, NULL)));
 	/* the range right errors give: 3 sets of 3, one estimate: sqrt(F(2, 6) / 1.5) has
 	   its 5th and 95th percentiles at sqrt(0.0517 / 1.5) = 0.186 and sqrt(5.14 / 1.5) =
 	   1.85; six estimates narrow it about 1 */
@@ -639,7 +636,7 @@ static void test_coverage(void **state)
 				x[g] = m;
 				e[g] = sqrt(v / 3) / (half ? 2 : 1);
 			}
-			chi2 += vv_coverage_chi2(x, e, 3, &dof);
+			chi2 += vv_coverage_chi2(x, e, 3, &dof, NULL, NULL, NULL);
 			expect += dof * vv_coverage_expect(3, 3);
 		}
 		double ratio = sqrt(chi2 / expect);

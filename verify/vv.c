@@ -318,13 +318,10 @@ static int coverage_main(int argc, char **argv)
 	}
 	fputs(buf, stdout);
 	if (csv) {
-		char tmp[4096];
-		snprintf(tmp, sizeof tmp, "%s.tmp", csv);
-		FILE *f = fopen(tmp, "w");
-		int ok = f && fputs(buf, f) >= 0;
-		ok = f && !fclose(f) && ok && !rename(tmp, csv);
-		if (!ok) {
-			fprintf(stderr, "vv coverage: %s: cannot write (%s)\n", csv, strerror(errno));
+		/* written atomically, as mpf writes its files */
+		struct output_file o;
+		if (output_open(&o, csv, &err) || (fputs(buf, o.f), output_commit(&o, &err))) {
+			fprintf(stderr, "vv coverage: %s\n", err.msg);
 			free(buf);
 			return 2;
 		}

@@ -263,11 +263,12 @@ int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_e
 
 /* --- are the errors of record right? (vv_coverage.c) --- */
 #define VV_COVERAGE_MAX 16
-/* sum_g (x_g - mean)^2 / mean(e_g^2) over g sets; dof = g - 1 (NaN for g < 2), and
+/* sum_g (x_g - mean)^2 / mean(e_g^2) over g sets; dof = g - 1 (NaN for g < 2); mean,
+   sd (of the x_g) and rms (of the e_g) when not NULL. vv_coverage_expect:
    its expectation per dof when each e_g^2 is sd^2 / k of k realisations: nu / (nu - 2),
    nu = g (k - 1) (NaN for nu <= 2) */
 double vv_coverage_expect(int g, int k);
-double vv_coverage_chi2(const double *x, const double *e, int g, int *dof);
+double vv_coverage_chi2(const double *x, const double *e, int g, int *dof, double *mean, double *sd, double *rms);
 /* The 5th and 95th percentiles of the pooled ratio when the errors are right: q
    estimates, each of g sets of k[j] normal realisations reporting sd / sqrt(k[j]);
    20,000 draws of a fixed generator. 0, or -1 (out of memory, g or q out of range). */

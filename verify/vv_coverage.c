@@ -39,7 +39,7 @@ double vv_coverage_expect(int g, int k)
 	return nu > 2 ? (double)nu / (nu - 2) : NAN;
 }
 
-double vv_coverage_chi2(const double *x, const double *e, int g, int *dof)
+double vv_coverage_chi2(const double *x, const double *e, int g, int *dof, double *mean, double *sd, double *rms)
 {
 	double m = 0.0, e2 = 0.0;
 	for (int i = 0; i < g; i++) {
@@ -52,6 +52,12 @@ double vv_coverage_chi2(const double *x, const double *e, int g, int *dof)
 	for (int i = 0; i < g; i++)
 		c += (x[i] - m) * (x[i] - m);
 	*dof = g - 1;
+	if (mean)
+		*mean = m;
+	if (sd)
+		*sd = g > 1 ? sqrt(c / (g - 1)) : NAN;
+	if (rms)
+		*rms = sqrt(e2);
 	return g > 1 && e2 > 0.0 ? c / e2 : NAN;
 }
 
@@ -95,7 +101,7 @@ int vv_coverage_range(int g, const int *k, int q, double *lo, double *hi)
 				e[s] = sqrt(v / k[j]);
 			}
 			int dof;
-			chi2 += vv_coverage_chi2(x, e, g, &dof);
+			chi2 += vv_coverage_chi2(x, e, g, &dof, NULL, NULL, NULL);
 			expect += dof * vv_coverage_expect(g, k[j]);
 		}
 		r[d] = sqrt(chi2 / expect);
@@ -181,18 +187,12 @@ int vv_coverage(const char *const *paths, int ng, FILE *out, double *pooled, str
 				if (st || have < ng)
 					continue;
 				int dof;
-				double c = vv_coverage_chi2(x, e, ng, &dof), ex = vv_coverage_expect(ng, kmin);
+				double m, sd, rms;
+				double c = vv_coverage_chi2(x, e, ng, &dof, &m, &sd, &rms), ex = vv_coverage_expect(ng, kmin);
 				if (!isfinite(ex)) {
 					st = mpf_fail(err, MPF_EIO, "%s: benchmark '%s': %d realisations per set, too few for the expectation (G (K - 1) > 2)",
 						      paths[0], name, kmin);
 					break;
-				}
-				double m = 0, s = 0, e2 = 0;
-				for (int g = 0; g < ng; g++)
-					m += x[g] / ng;
-				for (int g = 0; g < ng; g++) {
-					s += (x[g] - m) * (x[g] - m) / (ng - 1);
-					e2 += e[g] * e[g] / ng;
 				}
 				double lo = NAN, hi = NAN;
 				if (vv_coverage_range(ng, &kmin, 1, &lo, &hi)) {
@@ -200,7 +200,7 @@ int vv_coverage(const char *const *paths, int ng, FILE *out, double *pooled, str
 					break;
 				}
 				fprintf(out, "%s.%s,%d,%d,%.6g,%.4g,%.4g,%.3f,%.3f,%d,%.3f,,%.3f,%.3f\n", name, keys[k][0], ng,
-					kmin, m, sqrt(s), sqrt(e2), sqrt(c / dof / ex), c, dof, ex, lo, hi);
+					kmin, m, sd, rms, sqrt(c / dof / ex), c, dof, ex, lo, hi);
 				if (nq < VV_COVERAGE_MAX * 4)
 					kq[nq++] = kmin;
 				chi2_all += c;
