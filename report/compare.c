@@ -212,6 +212,13 @@ static void consistency(FILE *f, const struct ctx *c)
 	macro_end(f);
 }
 
+/* " & " and a number: a cell of a table row */
+static void cell(FILE *f, double v, int digits)
+{
+	fputs(" & ", f);
+	tex_num(f, v, digits);
+}
+
 /* The errors of record against the scatter between independent sets of realisations
    (make study-error-bars, vv coverage: OUT/study/error_bars/coverage.csv): a table and
    the pooled verdict, or "not yet run". */
@@ -226,8 +233,15 @@ static void coverage(FILE *f, const struct ctx *c)
 	    cr = data_text_col(&t, "rms_reported_error"), cq = data_text_col(&t, "ratio"), cg = data_text_col(&t, "sets"),
 	    cl = data_text_col(&t, "limit"), c5 = data_text_col(&t, "ratio_p5_if_right"),
 	    c95 = data_text_col(&t, "ratio_p95_if_right");
+	have = have && ce >= 0 && cq >= 0 && t.n;
+	/* the pooled row (t.n if none) and its verdict */
+	size_t pooled = 0;
+	while (have && pooled < t.n && strcmp(data_text_get(&t, pooled, ce), "pooled"))
+		pooled++;
+	double q = data_text_num(&t, pooled, cq), lim = data_text_num(&t, pooled, cl);
+	int pass = q <= lim && q >= 1 / lim;
 	macro_begin(f, "ErrBarCoverage");
-	if (!have || ce < 0 || cq < 0 || !t.n) {
+	if (!have) {
 		fputs("Not yet run (\\texttt{make -j2 study-error-bars}", f);
 		if (exists(p)) {
 			fputs(": ", f);
@@ -237,32 +251,23 @@ static void coverage(FILE *f, const struct ctx *c)
 	} else {
 		fputs("\\par\\begin{tabular}{@{}lrrrrr@{}}\\toprule estimate & mean & sd between sets & rms error reported & "
 		      "ratio & right errors: 90\\,\\% \\\\\\midrule\n", f);
-		size_t pooled = t.n;
 		for (size_t i = 0; i < t.n; i++) {
-			if (!strcmp(data_text_get(&t, i, ce), "pooled")) {
-				pooled = i;
+			if (i == pooled)
 				continue;
-			}
 			fputs("\\texttt{", f);
 			tex_text(f, data_text_get(&t, i, ce));
-			fputs("} & ", f);
-			tex_num(f, data_text_num(&t, i, cm), 4);
-			fputs(" & ", f);
-			tex_num(f, data_text_num(&t, i, cs), 2);
-			fputs(" & ", f);
-			tex_num(f, data_text_num(&t, i, cr), 2);
-			fputs(" & ", f);
-			tex_num(f, data_text_num(&t, i, cq), 2);
-			fputs(" & ", f);
-			tex_num(f, data_text_num(&t, i, c5), 2);
+			fputs("}", f);
+			cell(f, data_text_num(&t, i, cm), 4);
+			cell(f, data_text_num(&t, i, cs), 2);
+			cell(f, data_text_num(&t, i, cr), 2);
+			cell(f, data_text_num(&t, i, cq), 2);
+			cell(f, data_text_num(&t, i, c5), 2);
 			fputs("--", f);
 			tex_num(f, data_text_num(&t, i, c95), 2);
 			fputs(" \\\\\n", f);
 		}
 		fputs("\\bottomrule\\end{tabular}\\par ", f);
 		if (pooled < t.n) {
-			double q = data_text_num(&t, pooled, cq), lim = data_text_num(&t, pooled, cl);
-			int pass = q <= lim && q >= 1 / lim;
 			fputs("Pooled over the estimates, from ", f);
 			tex_text(f, data_text_get(&t, pooled, cg));
 			fputs(" sets, the sets scatter ", f);
@@ -280,14 +285,14 @@ static void coverage(FILE *f, const struct ctx *c)
 			fputs(side ? " Above the 95th percentile (errors too small): " : " Below the 5th percentile (errors larger than the scatter): ", f);
 			int n = 0;
 			for (size_t i = 0; i < t.n; i++) {
-				double q = data_text_num(&t, i, cq), lo = data_text_num(&t, i, c5), hi = data_text_num(&t, i, c95);
-				if (i == pooled || !(side ? q > hi : q < lo))
+				double qi = data_text_num(&t, i, cq), lo = data_text_num(&t, i, c5), hi = data_text_num(&t, i, c95);
+				if (i == pooled || !(side ? qi > hi : qi < lo))
 					continue;
 				fputs(n++ ? ", " : "", f);
 				fputs("\\texttt{", f);
 				tex_text(f, data_text_get(&t, i, ce));
 				fputs("} (", f);
-				tex_num(f, q, 2);
+				tex_num(f, qi, 2);
 				fputs(")", f);
 			}
 			fputs(n ? "." : "none.", f);
@@ -296,18 +301,14 @@ static void coverage(FILE *f, const struct ctx *c)
 	macro_end(f);
 	/* page one: the pooled verdict in a line */
 	macro_begin(f, "ErrBarCoverageShort");
-	size_t i = 0;
-	while (have && ce >= 0 && i < t.n && strcmp(data_text_get(&t, i, ce), "pooled"))
-		i++;
-	if (!have || ce < 0 || i >= t.n)
+	if (!have || pooled >= t.n)
 		fputs("not yet run (\\texttt{make -j2 study-error-bars}).", f);
 	else {
-		double q = data_text_num(&t, i, cq), lim = data_text_num(&t, i, cl);
 		fputs("the sets scatter ", f);
 		tex_num(f, q, 2);
 		fputs(" times the errors they report (limit: a factor ", f);
 		tex_num(f, lim, 2);
-		fprintf(f, " either way), %s.", q <= lim && q >= 1 / lim ? "\\textcolor{okgreen}{pass}"
+		fprintf(f, " either way), %s.", pass ? "\\textcolor{okgreen}{pass}"
 					     : q < 1 ? "\\textcolor{red}{fail}: errors larger than the scatter"
 						     : "\\textcolor{red}{fail}: errors smaller than the scatter");
 	}
