@@ -327,7 +327,7 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		int active = !s->c.strain_clip || P->eps[k] > 0.0;
 		s->lam[k] = s->lambda + (active ? s->c.kappa * dt : 0.0);
 	}
-	double ta = omp_get_wtime(), tforce = 0.0;
+	double ta = omp_get_wtime(), tforce = 0.0, tsearch = 0.0;
 	/* the recurrence of CR drifts to ~1e-10 of the residual (linsolve.c): fine for the
 	   inexact Newton steps, whose forcing terms lie far above that */
 	struct linop J = { 2 * n, jacobian_apply, NULL, &f, 1e-8 };
@@ -389,7 +389,7 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		long nb = s->nl.builds;
 		double ts = omp_get_wtime();
 		st = nlist_refresh(&s->nl, &at, fmax(s->k.re, s->k.res), skin, &s->pb, err);
-		s->tm.search += omp_get_wtime() - ts;
+		tsearch += omp_get_wtime() - ts;
 		if (!st && s->nl.builds != nb && !full_pairs_alloc(&f, s->nl.start[n]))
 			st = mpf_fail(err, MPF_ENOMEM, "full_implicit: out of memory");
 		if (st) {
@@ -487,9 +487,12 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	s->step++;
 	double t3 = omp_get_wtime();
 	(void)t1;
-	s->tm.neighbour += (ta - t0) + (t3 - t2);
+	/* the Newton iterates' list checks are neighbour time, not solve time (before
+	   2026-12-17 they were counted in both, and run.json's "fields" went negative) */
+	s->tm.search += tsearch;
+	s->tm.neighbour += (ta - t0) + (t3 - t2) + tsearch;
 	s->tm.forces += tforce;
-	s->tm.solve += t2 - ta - tforce;
+	s->tm.solve += t2 - ta - tforce - tsearch;
 	return MPF_OK;
 }
 

@@ -131,6 +131,14 @@ static void full_implicit_case(const char *extra)
 		      extra, rise / e0, dp, (double)s.iters_total / 200);
 	assert_true(rise <= 1e-6 * fabs(e0));  /* a pair model's E0 is a negative binding energy */
 	assert_true(dp <= 1e-10);
+	/* struct timing's partition (sim.h): search is a part of neighbour and the
+	   preconditioner's parts are parts of solve (before 2026-12-17 the Newton
+	   iterates' list checks were counted in search and in solve, and run.json's
+	   "fields" = neighbour - search went negative) */
+	const struct timing *t = &s.tm;
+	assert_true(t->search >= 0 && t->search <= t->neighbour);
+	assert_true(t->forces >= 0 && t->solve >= 0);
+	assert_true(t->assembly + t->analysis + t->factorisation + t->triangular <= t->solve);
 	sim_free(&s);
 	(void)b;
 }
