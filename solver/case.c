@@ -21,6 +21,7 @@ static const char *const viscosities[] = { "central", "vector", NULL };
 static const char *const norms[] = { "M0", "N0", NULL };
 static const char *const solvers[] = { "cr", "cg", NULL };
 static const char *const preconds[] = { "woodbury", "block_jacobi", "none", "woodbury_amg", "auto", NULL };
+static const char *const factors[] = { "simplicial", "supernodal", "auto", NULL };
 static const char *const hessians[] = { "analytic", "fd", NULL };
 
 #define POS 1   /* lower bound is strict: value > lo */
@@ -74,6 +75,8 @@ static const struct key keys[] = {
 	{ "linear_solver", K_ENUM, OFF(linear_solver), 1, 0, 0, 0, solvers, 0, "cr (conjugate residual) | cg (conjugate gradient)" },
 	{ "preconditioner", K_ENUM, OFF(preconditioner), 1, 0, 0, 0, preconds, 0, 
 	  "woodbury (exact A0^-1 by CHOLMOD) | woodbury_amg (the same, S^-1 by BoomerAMG-CG) | auto (by N) | block_jacobi (2x2) | none" },
+	{ "factorisation", K_ENUM, OFF(factorisation), 1, 0, 0, 0, factors, 0,
+	  "woodbury: CHOLMOD simplicial LDL' (no BLAS) | supernodal LL' (BLAS) | auto (supernodal from 10^4 particles with OpenBLAS)" },
 	{ "refactor_iterations", K_INT, OFF(refactor_iterations), 1, 0, 1e7, 0, NULL, 0,
 	  "woodbury: keep the factor while a solve takes at most this many iterations (0: every step)" },
 	{ "tolerance", K_DOUBLE, OFF(tolerance), 1, 0, 1e-2, POS, NULL, 0, "relative residual of the implicit solve" },
@@ -145,6 +148,7 @@ void case_defaults(struct case_params *c)
 	c->normalisation = 0;
 	c->linear_solver = LINSOLVE_CR;
 	c->preconditioner = PRECOND_WOODBURY;
+	c->factorisation = FACTOR_AUTO;
 	c->refactor_iterations = 0;
 	/* MODEL.md asks for 1e-10 or better. Momentum changes only through the residual,
 	   and the change accumulates over the steps: conserving it to 1e-10 over 1e2 to

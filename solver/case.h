@@ -24,6 +24,8 @@ enum case_precond {
 	PRECOND_WOODBURY = 0, PRECOND_BLOCK_JACOBI = 1, PRECOND_NONE = 2, PRECOND_WOODBURY_AMG = 3,
 	PRECOND_AUTO = 4
 };
+/* CHOLMOD's factorisation of alpha I + C C^T (precond.h: factor_resolve) */
+enum case_factor { FACTOR_SIMPLICIAL = 0, FACTOR_SUPERNODAL = 1, FACTOR_AUTO = 2 };
 enum case_hessian { HESSIAN_ANALYTIC = 0, HESSIAN_FD = 1 };
 
 struct case_shapes {
@@ -46,7 +48,7 @@ struct case_params {
 	double csf_sigma;        /* csf: surface tension sigma [force] (2D: energy per length) */
 	double csf_threshold;    /* csf: a normal is valid where |n| > csf_threshold / res */
 	/* linear solver */
-	int linear_solver, preconditioner, max_iterations, refactor_iterations;
+	int linear_solver, preconditioner, factorisation, max_iterations, refactor_iterations;
 	double tolerance;
 	/* physics */
 	double gravity[2];

@@ -3,11 +3,17 @@
 #include <cholmod.h>
 #include <math.h>
 #include <omp.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "amg.h"
 #include "sim.h"
+
+/* OpenBLAS's own calls, present when the BLAS that CHOLMOD loads is OpenBLAS (the
+   Debian alternative libblas.so.3 -> openblas-*), NULL otherwise */
+extern void openblas_set_num_threads(int) __attribute__((weak));
+extern char *openblas_get_corename(void) __attribute__((weak));
 
 struct woodbury {
 	cholmod_common cm;
@@ -140,14 +146,29 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 		if (!w)
 			return mpf_fail(err, MPF_ENOMEM, "preconditioner: out of memory");
 		cholmod_start(&w->cm);
-		/* Simplicial LDL' (no BLAS, so the factor does not depend on threads) with
-		   AMD, analysed afresh each step. Measured on the R = 0.3 drop (user time of
+		/* Simplicial LDL' (no BLAS: the factor's bits are the compiler's alone) with
+		   AMD, analysed afresh each step; or supernodal LL' (precond.h:
+		   factor_resolve) with BLAS held to one thread. Measured on the R = 0.3 drop (user time of
 		   300 steps): nested dissection (METIS) costs 25% more; keeping the pattern
 		   over a skin of 0.1 to 0.5 l0 with explicit zeros (re-analysing only when a
 		   particle moved skin/2) costs 4% to 60% more, because the extra fill outweighs
 		   the analyses saved; reusing an ordering across patterns was slower still. */
-		w->cm.supernodal = CHOLMOD_SIMPLICIAL;
+		w->cm.supernodal = s->factor == FACTOR_SUPERNODAL ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
 		w->cm.final_ll = 0;
+		if (s->factor == FACTOR_SUPERNODAL) {
+			if (openblas_set_num_threads)
+				openblas_set_num_threads(1);
+			/* AMD alone. CHOLMOD's default also tries METIS where AMD fills
+			   poorly (here from about 10^5 particles: below, both pick AMD) and
+			   keeps the better; METIS's analysis costs more than its smaller fill
+			   saves. Measured on the drop, 100,025 particles, 4 steps, supernodal,
+			   ms per step analysis + factorisation: default 1383 + 1115 (METIS
+			   chosen, 7.7 Gflop), METIS alone 1228 + 1082, AMD alone 224 + 1334
+			   (11.6 Gflop); reusing the default's ordering for 4 steps 468 + 1163,
+			   METIS's 386 + 1171: the step 4390, 4282, 3416, 3564 and 3389 ms. */
+			w->cm.nmethods = 1;
+			w->cm.method[0].ordering = CHOLMOD_AMD;
+		}
 		w->cm.print = 0;
 		w->cm.error_handler = NULL;
 		w->amg = s->precond == PRECOND_WOODBURY_AMG;
@@ -252,6 +273,33 @@ int precond_resolve(int preconditioner, size_t nf, int full)
 		return preconditioner;
 	return nf < (full ? PRECOND_AUTO_CROSSOVER_FULL : PRECOND_AUTO_CROSSOVER) ? PRECOND_WOODBURY
 										     : PRECOND_WOODBURY_AMG;
+}
+
+int factor_resolve(int factorisation, size_t n, int openblas)
+{
+	if (factorisation != FACTOR_AUTO)
+		return factorisation;
+	return openblas && n >= FACTOR_AUTO_SUPERNODAL ? FACTOR_SUPERNODAL : FACTOR_SIMPLICIAL;
+}
+
+int precond_have_openblas(void)
+{
+	return openblas_get_corename != NULL;
+}
+
+const char *factor_name(int factor)
+{
+	static const char *const names[] = { "simplicial", "supernodal", "auto" };
+	return factor >= 0 && factor <= FACTOR_AUTO ? names[factor] : "?";
+}
+
+const char *precond_blas(void)
+{
+	static char name[64];
+	if (!openblas_get_corename)
+		return "other";
+	snprintf(name, sizeof name, "OpenBLAS %s", openblas_get_corename());
+	return name;
 }
 
 const char *precond_name(int preconditioner)

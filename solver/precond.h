@@ -63,4 +63,30 @@ double woodbury_inner_iterations(const struct woodbury *w);
 int precond_resolve(int preconditioner, size_t nf, int full);
 const char *precond_name(int preconditioner);
 
+/* CHOLMOD's factorisation of S = alpha I + C C^T (n x n, n all particles), `auto`
+   resolved by n and the BLAS: supernodal from FACTOR_AUTO_SUPERNODAL particles on
+   when the BLAS is OpenBLAS, simplicial otherwise. Supernodal LL' runs its dense
+   blocks in BLAS; woodbury_setup holds OpenBLAS to one thread
+   (openblas_set_num_threads), so that a run's bits do not depend on the thread count.
+   They do depend on the BLAS and on the kernel it picks for the CPU (run.json
+   "blas"). Simplicial LDL' uses no BLAS: its bits are the compiler's alone.
+   Measured (2026-12-17, the drop of verify/bench_scale.sh under the full-implicit
+   step, one thread, OpenBLAS 0.3.21 serial, interleaved; us per particle-step,
+   simplicial / supernodal, medians of 3 runs up to 10^4, one run above):
+     N = 997: 16.2 / 14.4   2801: 19.3 / 18.0   6080 (the rise, 60 steps): 18.6 / 17.7
+     10005: 28.0 / 21.4   30001: 48.3 / 22.7   100025: 80.9 / 36.2
+   (the numeric factorisation alone, ms per step: 4.2 / 3.6, 19.6 / 14.4, 27.8 / 23.4,
+   134 / 67.7, 965 / 230, 5509 / 875). Below 10^4 supernodal saves 4% to 11%, less
+   than the spread between repeated runs on this machine, and it would give up runs
+   that are bit for bit the same on every x86-64 CPU; from 10^4 it saves 24% to 55%.
+   With the reference BLAS (Debian's libblas3) supernodal was 2.2 times slower than
+   simplicial at 2809 particles (issue 9's measurement), hence the BLAS test. Every
+   benchmark of verify/ has fewer than 10^4 particles, so none changes. */
+#define FACTOR_AUTO_SUPERNODAL 10000
+int factor_resolve(int factorisation, size_t n, int openblas);
+const char *factor_name(int factor);
+/* Whether CHOLMOD's BLAS is OpenBLAS, and its name: "OpenBLAS <core>" or "other". */
+int precond_have_openblas(void);
+const char *precond_blas(void);
+
 #endif

@@ -116,6 +116,7 @@ struct sim {
 	double *g;                 /* scratch per particle */
 	double *bj;                /* inverse 2x2 diagonal blocks: 3 per particle */
 	int precond;               /* the case's preconditioner with `auto` resolved */
+	int factor;                /* the case's factorisation with `auto` resolved */
 	struct woodbury *pc;       /* Woodbury preconditioner state (precond.c) */
 	long pc_age;               /* steps since the preconditioner was factorised */
 	double *vec, *rhs, *work;  /* linear-system vectors, length 2n */

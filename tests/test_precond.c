@@ -165,6 +165,94 @@ static void test_auto(void **state)
 	assert_int_equal(precond_resolve(PRECOND_BLOCK_JACOBI, 10 * nx, 0), PRECOND_BLOCK_JACOBI);
 }
 
+/* CHOLMOD's supernodal LL' (BLAS) against its simplicial LDL' (no BLAS): the same
+   solution to the solver tolerance in the sense of test_amg_matches_cholmod, and
+   the same CR iteration count within one, on both scenes. */
+static void test_supernodal_matches_simplicial(void **state)
+{
+	(void)state;
+	const char *scenes[] = {
+		"fluid_disk = 0 0 0.1\njitter = 0.1\nt_end = 1\n",
+		"fluid_rect = 0 0.04 0.12 0.12\nwall_rect = -0.04 0 0.16 0.04\njitter = 0.2\nt_end = 1\nmu = 0.01\n",
+	};
+	for (int q = 0; q < 2; q++) {
+		char t1[1024], t2[1024];
+		snprintf(t1, sizeof t1, TABLE1 "%spreconditioner = woodbury\nfactorisation = simplicial\n", scenes[q]);
+		snprintf(t2, sizeof t2, TABLE1 "%spreconditioner = woodbury\nfactorisation = supernodal\n", scenes[q]);
+		struct sim s1, s2;
+		double *x1, *x2, *b1, *b2;
+		int it1, it2;
+		solve(t1, &x1, &b1, &s1, &it1);
+		solve(t2, &x2, &b2, &s2, &it2);
+		assert_int_equal(s1.factor, FACTOR_SIMPLICIAL);
+		assert_int_equal(s2.factor, FACTOR_SUPERNODAL);
+		size_t N = 2 * s1.P.n;
+		double *d = calloc(N, 8), *Ad = calloc(N, 8);
+		for (size_t i = 0; i < N; i++)
+			d[i] = x2[i] - x1[i];
+		ops_apply(&s1, d, Ad);
+		double rel = sqrt(linsolve_dot(Ad, Ad, N) / linsolve_dot(b1, b1, N));
+		print_message("  scene %d (%zu particles): CR iterations simplicial %d, supernodal %d; "
+			      "||A dx|| / ||b|| %.2e (%s)\n", q, s1.P.n, it1, it2, rel, precond_blas());
+		assert_true(rel <= 2 * TOL);
+		assert_true(abs(it2 - it1) <= 1);
+		free(x1); free(x2); free(b1); free(b2); free(d); free(Ad);
+		sim_free(&s1);
+		sim_free(&s2);
+	}
+}
+
+/* House rule 12 with BLAS in the loop: 20 full-implicit steps of a strained drop
+   with the supernodal factor on 1 and on 2 threads give bit-identical positions and
+   velocities. */
+static void test_supernodal_thread_independent(void **state)
+{
+	(void)state;
+	double *out[2];
+	size_t nf = 0;
+	for (int t = 0; t < 2; t++) {
+		omp_set_num_threads(t + 1);
+		struct sim s;
+		sim_from_text(&s, TABLE1 "fluid_disk = 0 0 0.1\nstrain_rate = 1\nt_end = 1\n"
+			      "integrator = full_implicit\npreconditioner = woodbury\nfactorisation = supernodal\n");
+		struct mpf_error err = { 0 };
+		for (int k = 0; k < 20; k++)
+			if (sim_step(&s, &err))
+				fail_msg("step: %s", err.msg);
+		nf = s.P.nf;
+		out[t] = malloc(4 * nf * sizeof(double));
+		memcpy(out[t], s.P.x, nf * sizeof(double));
+		memcpy(out[t] + nf, s.P.y, nf * sizeof(double));
+		memcpy(out[t] + 2 * nf, s.P.u, nf * sizeof(double));
+		memcpy(out[t] + 3 * nf, s.P.v, nf * sizeof(double));
+		sim_free(&s);
+	}
+	omp_set_num_threads(1);
+	assert_memory_equal(out[0], out[1], 4 * nf * sizeof(double));
+	free(out[0]);
+	free(out[1]);
+}
+
+/* factorisation = auto: supernodal from FACTOR_AUTO_SUPERNODAL particles, and only
+   with OpenBLAS; the explicit choices pass; the case default is auto. */
+static void test_factor_auto(void **state)
+{
+	(void)state;
+	size_t nc = FACTOR_AUTO_SUPERNODAL;
+	assert_int_equal(factor_resolve(FACTOR_AUTO, nc - 1, 1), FACTOR_SIMPLICIAL);
+	assert_int_equal(factor_resolve(FACTOR_AUTO, nc, 1), FACTOR_SUPERNODAL);
+	assert_int_equal(factor_resolve(FACTOR_AUTO, 100 * nc, 0), FACTOR_SIMPLICIAL);
+	assert_int_equal(factor_resolve(FACTOR_SUPERNODAL, 10, 0), FACTOR_SUPERNODAL);
+	assert_int_equal(factor_resolve(FACTOR_SIMPLICIAL, 100 * nc, 1), FACTOR_SIMPLICIAL);
+	assert_string_equal(factor_name(FACTOR_SUPERNODAL), "supernodal");
+	struct sim s;
+	sim_from_text(&s, TABLE1 "fluid_disk = 0 0 0.1\nt_end = 1\n");
+	assert_int_equal(s.c.factorisation, FACTOR_AUTO);
+	assert_int_equal(s.factor, FACTOR_SIMPLICIAL);
+	sim_free(&s);
+	assert_int_equal(strncmp(precond_blas(), "OpenBLAS ", 9) == 0, precond_have_openblas());
+}
+
 /* Under make test-sanitize, LeakSanitizer asks this before its check at exit. OpenMPI
    (MPI_Init for hypre) leaves allocations in its dlopen'ed plugins, unloaded at
    MPI_Finalize, so their frames have no module name and tests/lsan.supp cannot reach
@@ -182,6 +270,9 @@ int main(void)
 		cmocka_unit_test(test_amg_momentum),
 		cmocka_unit_test(test_amg_thread_independent),
 		cmocka_unit_test(test_auto),
+		cmocka_unit_test(test_supernodal_matches_simplicial),
+		cmocka_unit_test(test_supernodal_thread_independent),
+		cmocka_unit_test(test_factor_auto),
 	};
 	return cmocka_run_group_tests(tests, mpi_setup, mpi_teardown);
 }
