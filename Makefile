@@ -240,8 +240,8 @@ study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) v
 
 bench: $(B)/mpf
 	@sh verify/bench.sh $(B)
-# the cost per particle-step against N, CHOLMOD and AMG (10^3 to 10^5 particles;
-# about 15 minutes): a table, and out/bench/scale.dat for gnuplot
+# the cost per particle-step against N, CHOLMOD simplicial and supernodal and AMG (10^3 to 10^5 particles;
+# about 40 minutes, most of it AMG at 10^5): a table, and out/bench/scale.dat for gnuplot
 .PHONY: bench-scale
 bench-scale: $(B)/mpf
 	@mkdir -p $(O)/bench

@@ -232,10 +232,12 @@ for n in fail_bulk fail_area fail_momentum fail_dt fail_kernel speed_resolution 
 done
 
 # the cost per particle-step against N (issue 9): make bench-scale writes it
-if [ -s "$O/bench/scale.dat" ]; then
+if [ -s "$O/bench/scale.dat" ] && head -1 "$O/bench/scale.dat" | grep -q '^# N us_simplicial us_supernodal us_amg'; then
 	cp "$O/bench/scale.dat" "$D/scale.dat" && plot scale
+elif [ -s "$O/bench/scale.dat" ]; then
+	note scale "$O/bench/scale.dat has the columns of before 2026-12-17 (one CHOLMOD column): run make bench-scale again"
 else
-	note scale "not yet run: no $O/bench/scale.dat (make bench-scale, about 15 minutes)"
+	note scale "not yet run: no $O/bench/scale.dat (make bench-scale, about 45 minutes)"
 fi
 
 nf=0

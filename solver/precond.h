@@ -72,13 +72,18 @@ const char *precond_name(int preconditioner);
    "blas"). Simplicial LDL' uses no BLAS: its bits are the compiler's alone.
    Measured (2026-12-17, the drop of verify/bench_scale.sh under the full-implicit
    step, one thread, OpenBLAS 0.3.21 serial, interleaved; us per particle-step,
-   simplicial / supernodal, medians of 3 runs up to 10^4, one run above):
+   simplicial / supernodal, medians of 3 runs up to 10^4, one run above). Pairs by
+   hand, CHOLMOD's default ordering:
      N = 997: 16.2 / 14.4   2801: 19.3 / 18.0   6080 (the rise, 60 steps): 18.6 / 17.7
      10005: 28.0 / 21.4   30001: 48.3 / 22.7   100025: 80.9 / 36.2
    (the numeric factorisation alone, ms per step: 4.2 / 3.6, 19.6 / 14.4, 27.8 / 23.4,
-   134 / 67.7, 965 / 230, 5509 / 875). Below 10^4 supernodal saves 4% to 11%, less
-   than the spread between repeated runs on this machine, and it would give up runs
-   that are bit for bit the same on every x86-64 CPU; from 10^4 it saves 24% to 55%.
+   134 / 67.7, 965 / 230, 5509 / 875); make bench-scale, AMD alone, 50 steps:
+     N = 997: 18.0 / 18.6   2997: 27.1 / 21.8   10005: 39.9 / 24.4
+     30001: 57.3 / 28.0   100025: 99.0 / 33.1
+   (supernodal 1.32 and 1.36 times per decade). Below 10^4 supernodal saves -3% to
+   20%, within the spread between repeated runs on this machine, and it would give up
+   runs that are bit for bit the same on every x86-64 CPU; from 10^4 it saves 1.6 to
+   3 times.
    With the reference BLAS (Debian's libblas3) supernodal was 2.2 times slower than
    simplicial at 2809 particles (issue 9's measurement), hence the BLAS test. Every
    benchmark of verify/ has fewer than 10^4 particles, so none changes. */
