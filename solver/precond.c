@@ -267,12 +267,13 @@ double woodbury_inner_iterations(const struct woodbury *w)
 	return w && w->amg && w->solves ? (double)w->inner / w->solves : 0.0;
 }
 
-int precond_resolve(int preconditioner, size_t nf, int full)
+int precond_resolve(int preconditioner, size_t nf, int full, int supernodal)
 {
 	if (preconditioner != PRECOND_AUTO)
 		return preconditioner;
-	return nf < (full ? PRECOND_AUTO_CROSSOVER_FULL : PRECOND_AUTO_CROSSOVER) ? PRECOND_WOODBURY
-										     : PRECOND_WOODBURY_AMG;
+	size_t cross = supernodal ? PRECOND_AUTO_CROSSOVER_SUPERNODAL
+				  : full ? PRECOND_AUTO_CROSSOVER_FULL : PRECOND_AUTO_CROSSOVER;
+	return nf < cross ? PRECOND_WOODBURY : PRECOND_WOODBURY_AMG;
 }
 
 int factor_resolve(int factorisation, size_t n, int openblas)

@@ -56,11 +56,21 @@ double woodbury_inner_iterations(const struct woodbury *w);
      30001: 88.3 / 191   100025: 122 / 194
    No crossover up to 10^5. The ratio AMG / CHOLMOD fell from 2.16 to 1.59 over the
    last half decade; continued (0.255 in log10 per decade) it reaches 1 near 6e5,
-   an extrapolation, not a measurement: PRECOND_AUTO_CROSSOVER_FULL. */
+   an extrapolation, not a measurement: PRECOND_AUTO_CROSSOVER_FULL.
+   Both crossovers are the simplicial factorisation's. The supernodal one (factor_resolve
+   below) moves them out of reach: bench-scale under the full-implicit step (README,
+   Scale) AMG / supernodal 4.6 to 6.7 from 10^3 to 10^5, and the symplectic step by hand
+   (2026-12-17, one run each, 50 steps, interleaved): N = 10^4: 13.5 / 44.0, 3e4: 16.8 /
+   48.4, 10^5: 16.0 / 43.6 us per particle-step, the ratio 3.3, 2.9, 2.7. So with the
+   supernodal factorisation auto switches to AMG only at PRECOND_AUTO_CROSSOVER_SUPERNODAL,
+   for memory and not for speed: a factor of about 2.4e8 nonzeros at 10^6 particles
+   (AMD's 2.0e7 at 10^5, grown like N log N), 2 to 3 GB. */
 #define PRECOND_AUTO_CROSSOVER 30000
 #define PRECOND_AUTO_CROSSOVER_FULL 600000
-/* full: the case runs the full-implicit step */
-int precond_resolve(int preconditioner, size_t nf, int full);
+#define PRECOND_AUTO_CROSSOVER_SUPERNODAL 1000000
+/* full: the case runs the full-implicit step; supernodal: its factorisation
+   (factor_resolve) is supernodal */
+int precond_resolve(int preconditioner, size_t nf, int full, int supernodal);
 const char *precond_name(int preconditioner);
 
 /* CHOLMOD's factorisation of S = alpha I + C C^T (n x n, n all particles), `auto`

@@ -128,8 +128,9 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 		s->domain[2] = x1 + w;
 		s->domain[3] = y1 + h;
 	}
-	s->precond = precond_resolve(c->preconditioner, s->P.nf, c->integrator == INTEG_FULL_IMPLICIT);
 	s->factor = factor_resolve(c->factorisation, s->P.n, precond_have_openblas());
+	s->precond = precond_resolve(c->preconditioner, s->P.nf, c->integrator == INTEG_FULL_IMPLICIT,
+				     s->factor == FACTOR_SUPERNODAL);
 	if (c->domain[2] > c->domain[0])
 		memcpy(s->domain, c->domain, sizeof s->domain);
 	if (!sim_alloc_work(s))

@@ -150,19 +150,28 @@ static void test_amg_thread_independent(void **state)
 }
 
 /* `auto` takes CHOLMOD below the crossover and AMG from it on, the symplectic step's
-   crossover or the full-implicit step's; the others pass. */
+   crossover or the full-implicit step's for the simplicial factorisation, the
+   supernodal one's for either step; the others pass. */
 static void test_auto(void **state)
 {
 	(void)state;
 	size_t nx = PRECOND_AUTO_CROSSOVER, nf = PRECOND_AUTO_CROSSOVER_FULL;
 	assert_true(nf > nx);
-	assert_int_equal(precond_resolve(PRECOND_AUTO, nx - 1, 0), PRECOND_WOODBURY);
-	assert_int_equal(precond_resolve(PRECOND_AUTO, nx, 0), PRECOND_WOODBURY_AMG);
-	assert_int_equal(precond_resolve(PRECOND_AUTO, nx, 1), PRECOND_WOODBURY);
-	assert_int_equal(precond_resolve(PRECOND_AUTO, nf - 1, 1), PRECOND_WOODBURY);
-	assert_int_equal(precond_resolve(PRECOND_AUTO, nf, 1), PRECOND_WOODBURY_AMG);
-	assert_int_equal(precond_resolve(PRECOND_WOODBURY, 10 * nf, 1), PRECOND_WOODBURY);
-	assert_int_equal(precond_resolve(PRECOND_BLOCK_JACOBI, 10 * nx, 0), PRECOND_BLOCK_JACOBI);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nx - 1, 0, 0), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nx, 0, 0), PRECOND_WOODBURY_AMG);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nx, 1, 0), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nf - 1, 1, 0), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_AUTO, nf, 1, 0), PRECOND_WOODBURY_AMG);
+	assert_int_equal(precond_resolve(PRECOND_WOODBURY, 10 * nf, 1, 0), PRECOND_WOODBURY);
+	assert_int_equal(precond_resolve(PRECOND_BLOCK_JACOBI, 10 * nx, 0, 0), PRECOND_BLOCK_JACOBI);
+	/* with the supernodal factorisation, AMG only from PRECOND_AUTO_CROSSOVER_SUPERNODAL */
+	size_t ns = PRECOND_AUTO_CROSSOVER_SUPERNODAL;
+	assert_true(ns > nf);
+	for (int full = 0; full < 2; full++) {
+		assert_int_equal(precond_resolve(PRECOND_AUTO, nf, full, 1), PRECOND_WOODBURY);
+		assert_int_equal(precond_resolve(PRECOND_AUTO, ns - 1, full, 1), PRECOND_WOODBURY);
+		assert_int_equal(precond_resolve(PRECOND_AUTO, ns, full, 1), PRECOND_WOODBURY_AMG);
+	}
 }
 
 /* CHOLMOD's supernodal LL' (BLAS) against its simplicial LDL' (no BLAS): the same
