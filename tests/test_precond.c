@@ -119,18 +119,18 @@ static void test_amg_momentum(void **state)
 	sim_free(&s);
 }
 
-/* House rule 12 with hypre in the loop: 20 steps on 1 and on 2 threads give
-   bit-identical positions and velocities. */
-static void test_amg_thread_independent(void **state)
+/* House rule 12: 20 steps of a strained drop (Table 1 plus `extra`) on 1 and on 2
+   threads give bit-identical positions and velocities. */
+static void steps_thread_independent(const char *extra)
 {
-	(void)state;
 	double *out[2];
 	size_t nf = 0;
+	char text[1024];
+	snprintf(text, sizeof text, TABLE1 "fluid_disk = 0 0 0.1\nstrain_rate = 1\nt_end = 1\n%s", extra);
 	for (int t = 0; t < 2; t++) {
 		omp_set_num_threads(t + 1);
 		struct sim s;
-		sim_from_text(&s, TABLE1 "fluid_disk = 0 0 0.1\nstrain_rate = 1\nt_end = 1\n"
-			      "preconditioner = woodbury_amg\n");
+		sim_from_text(&s, text);
 		struct mpf_error err = { 0 };
 		for (int k = 0; k < 20; k++)
 			if (sim_step(&s, &err))
@@ -147,6 +147,13 @@ static void test_amg_thread_independent(void **state)
 	assert_memory_equal(out[0], out[1], 4 * nf * sizeof(double));
 	free(out[0]);
 	free(out[1]);
+}
+
+/* with hypre in the loop */
+static void test_amg_thread_independent(void **state)
+{
+	(void)state;
+	steps_thread_independent("preconditioner = woodbury_amg\n");
 }
 
 /* `auto` takes CHOLMOD below the crossover and AMG from it on, the symplectic step's
@@ -211,35 +218,11 @@ static void test_supernodal_matches_simplicial(void **state)
 	}
 }
 
-/* House rule 12 with BLAS in the loop: 20 full-implicit steps of a strained drop
-   with the supernodal factor on 1 and on 2 threads give bit-identical positions and
-   velocities. */
+/* with BLAS in the loop: the full-implicit step and the supernodal factor */
 static void test_supernodal_thread_independent(void **state)
 {
 	(void)state;
-	double *out[2];
-	size_t nf = 0;
-	for (int t = 0; t < 2; t++) {
-		omp_set_num_threads(t + 1);
-		struct sim s;
-		sim_from_text(&s, TABLE1 "fluid_disk = 0 0 0.1\nstrain_rate = 1\nt_end = 1\n"
-			      "integrator = full_implicit\npreconditioner = woodbury\nfactorisation = supernodal\n");
-		struct mpf_error err = { 0 };
-		for (int k = 0; k < 20; k++)
-			if (sim_step(&s, &err))
-				fail_msg("step: %s", err.msg);
-		nf = s.P.nf;
-		out[t] = malloc(4 * nf * sizeof(double));
-		memcpy(out[t], s.P.x, nf * sizeof(double));
-		memcpy(out[t] + nf, s.P.y, nf * sizeof(double));
-		memcpy(out[t] + 2 * nf, s.P.u, nf * sizeof(double));
-		memcpy(out[t] + 3 * nf, s.P.v, nf * sizeof(double));
-		sim_free(&s);
-	}
-	omp_set_num_threads(1);
-	assert_memory_equal(out[0], out[1], 4 * nf * sizeof(double));
-	free(out[0]);
-	free(out[1]);
+	steps_thread_independent("integrator = full_implicit\npreconditioner = woodbury\nfactorisation = supernodal\n");
 }
 
 /* factorisation = auto: supernodal from FACTOR_AUTO_SUPERNODAL particles, and only
