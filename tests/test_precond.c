@@ -55,43 +55,59 @@ static void solve(const char *text, double **xo, double **bo, struct sim *s, int
 	*bo = b;
 }
 
-/* Both paths meet ||b - A x|| <= TOL ||b||, so ||A (x_amg - x_chol)|| <= 2 TOL ||b||:
-   the residual of the difference is the bound that does not depend on cond(A).
-   The scenes: a jittered free drop, and a block over a wall (wall rows in S). The
-   AMG path must not cost outer iterations: at most one more than CHOLMOD's. */
-static void test_amg_matches_cholmod(void **state)
+/* Two configurations of the Woodbury solve (Table 1, a scene, then `a` or `b`). Both
+   meet ||b - A x|| <= TOL ||b||, so ||A (x_b - x_a)|| <= 2 TOL ||b||: the residual of
+   the difference is the bound that does not depend on cond(A). The scenes: a jittered
+   free drop, and a block over a wall (wall rows in S). `b` must not cost outer
+   iterations: at most one more than `a`. check (or NULL) sees both states and both
+   iteration counts. */
+static void solves_agree(const char *a, const char *b,
+			 void (*check)(const struct sim *sa, const struct sim *sb, int ita, int itb))
 {
-	(void)state;
 	const char *scenes[] = {
 		"fluid_disk = 0 0 0.1\njitter = 0.1\nt_end = 1\n",
 		"fluid_rect = 0 0.04 0.12 0.12\nwall_rect = -0.04 0 0.16 0.04\njitter = 0.2\nt_end = 1\nmu = 0.01\n",
 	};
 	for (int q = 0; q < 2; q++) {
 		char t1[1024], t2[1024];
-		snprintf(t1, sizeof t1, TABLE1 "%spreconditioner = woodbury\n", scenes[q]);
-		snprintf(t2, sizeof t2, TABLE1 "%spreconditioner = woodbury_amg\n", scenes[q]);
+		snprintf(t1, sizeof t1, TABLE1 "%s%s", scenes[q], a);
+		snprintf(t2, sizeof t2, TABLE1 "%s%s", scenes[q], b);
 		struct sim s1, s2;
 		double *x1, *x2, *b1, *b2;
 		int it1, it2;
 		solve(t1, &x1, &b1, &s1, &it1);
 		solve(t2, &x2, &b2, &s2, &it2);
 		size_t N = 2 * s1.P.n;
-		assert_int_equal(s2.precond, PRECOND_WOODBURY_AMG);
 		double *d = calloc(N, 8), *Ad = calloc(N, 8);
 		for (size_t i = 0; i < N; i++)
 			d[i] = x2[i] - x1[i];
 		ops_apply(&s1, d, Ad);
 		double rel = sqrt(linsolve_dot(Ad, Ad, N) / linsolve_dot(b1, b1, N));
 		double dx = sqrt(linsolve_dot(d, d, N) / linsolve_dot(x1, x1, N));
-		print_message("  scene %d (%zu particles): CR iterations CHOLMOD %d, AMG %d (%.1f CG per S^-1); "
-			      "||A dx|| / ||b|| %.2e, ||dx|| / ||x|| %.2e\n", q, s1.P.n, it1, it2,
-			      woodbury_inner_iterations(s2.pc), rel, dx);
+		print_message("  scene %d (%zu particles): CR iterations %d and %d; ||A dx|| / ||b|| %.2e, "
+			      "||dx|| / ||x|| %.2e\n", q, s1.P.n, it1, it2, rel, dx);
 		assert_true(rel <= 2 * TOL);
 		assert_true(it2 <= it1 + 1);
+		if (check)
+			check(&s1, &s2, it1, it2);
 		free(x1); free(x2); free(b1); free(b2); free(d); free(Ad);
 		sim_free(&s1);
 		sim_free(&s2);
 	}
+}
+
+static void amg_check(const struct sim *sa, const struct sim *sb, int ita, int itb)
+{
+	(void)sa; (void)ita; (void)itb;
+	assert_int_equal(sb->precond, PRECOND_WOODBURY_AMG);
+	print_message("    AMG: %.1f CG per S^-1\n", woodbury_inner_iterations(sb->pc));
+}
+
+/* CHOLMOD (simplicial, auto's choice below 10^4 particles) against AMG */
+static void test_amg_matches_cholmod(void **state)
+{
+	(void)state;
+	solves_agree("preconditioner = woodbury\n", "preconditioner = woodbury_amg\n", amg_check);
 }
 
 /* test_sim.c's momentum test with the AMG path: a translating, rotating free drop,
@@ -181,41 +197,21 @@ static void test_auto(void **state)
 	}
 }
 
+static void supernodal_check(const struct sim *sa, const struct sim *sb, int ita, int itb)
+{
+	assert_int_equal(sa->factor, FACTOR_SIMPLICIAL);
+	assert_int_equal(sb->factor, FACTOR_SUPERNODAL);
+	assert_true(ita <= itb + 1);
+	print_message("    supernodal through %s\n", precond_blas());
+}
+
 /* CHOLMOD's supernodal LL' (BLAS) against its simplicial LDL' (no BLAS): the same
-   solution to the solver tolerance in the sense of test_amg_matches_cholmod, and
-   the same CR iteration count within one, on both scenes. */
+   solution to the solver tolerance, and the same CR iteration count within one. */
 static void test_supernodal_matches_simplicial(void **state)
 {
 	(void)state;
-	const char *scenes[] = {
-		"fluid_disk = 0 0 0.1\njitter = 0.1\nt_end = 1\n",
-		"fluid_rect = 0 0.04 0.12 0.12\nwall_rect = -0.04 0 0.16 0.04\njitter = 0.2\nt_end = 1\nmu = 0.01\n",
-	};
-	for (int q = 0; q < 2; q++) {
-		char t1[1024], t2[1024];
-		snprintf(t1, sizeof t1, TABLE1 "%spreconditioner = woodbury\nfactorisation = simplicial\n", scenes[q]);
-		snprintf(t2, sizeof t2, TABLE1 "%spreconditioner = woodbury\nfactorisation = supernodal\n", scenes[q]);
-		struct sim s1, s2;
-		double *x1, *x2, *b1, *b2;
-		int it1, it2;
-		solve(t1, &x1, &b1, &s1, &it1);
-		solve(t2, &x2, &b2, &s2, &it2);
-		assert_int_equal(s1.factor, FACTOR_SIMPLICIAL);
-		assert_int_equal(s2.factor, FACTOR_SUPERNODAL);
-		size_t N = 2 * s1.P.n;
-		double *d = calloc(N, 8), *Ad = calloc(N, 8);
-		for (size_t i = 0; i < N; i++)
-			d[i] = x2[i] - x1[i];
-		ops_apply(&s1, d, Ad);
-		double rel = sqrt(linsolve_dot(Ad, Ad, N) / linsolve_dot(b1, b1, N));
-		print_message("  scene %d (%zu particles): CR iterations simplicial %d, supernodal %d; "
-			      "||A dx|| / ||b|| %.2e (%s)\n", q, s1.P.n, it1, it2, rel, precond_blas());
-		assert_true(rel <= 2 * TOL);
-		assert_true(abs(it2 - it1) <= 1);
-		free(x1); free(x2); free(b1); free(b2); free(d); free(Ad);
-		sim_free(&s1);
-		sim_free(&s2);
-	}
+	solves_agree("preconditioner = woodbury\nfactorisation = simplicial\n",
+		     "preconditioner = woodbury\nfactorisation = supernodal\n", supernodal_check);
 }
 
 /* with BLAS in the loop: the full-implicit step and the supernodal factor */
