@@ -141,6 +141,9 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 	st = sim_refresh(s, err);
 	if (st)
 		return st;
+	/* struct timing covers the steps: the initial list build is not a step's search
+	   (counted, it made run.json's "fields" = neighbour - search negative in short runs) */
+	memset(&s->tm, 0, sizeof s->tm);
 	/* the pressure of the initial state, for output at t = 0 */
 	ops_strain_pressure(s, s->P.p);
 	ops_divergence(s, s->P.u, s->P.v, s->P.div);

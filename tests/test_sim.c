@@ -152,6 +152,23 @@ static void test_full_implicit(void **state)
 	full_implicit_case("surface_model = pairwise\npair_strength = 1");
 }
 
+/* struct timing's partition (sim.h) after one symplectic step: search is a part of
+   neighbour. The initial list build of sim_init used to be counted in search and not
+   in neighbour, so run.json's "fields" (neighbour - search) went negative in short
+   runs (5 steps of the R = 0.3 drop: -0.32 ms). */
+static void test_timing_partition(void **state)
+{
+	(void)state;
+	struct sim s;
+	sim_from_text(&s, DROP);
+	assert_true(s.tm.search == 0 && s.tm.neighbour == 0);
+	struct mpf_error err = { 0 };
+	if (sim_step(&s, &err))
+		fail_msg("step: %s", err.msg);
+	assert_true(s.tm.search > 0 && s.tm.search <= s.tm.neighbour);
+	sim_free(&s);
+}
+
 /* The analytic Hessian product of the full-implicit step (two linear pair sweeps)
    against central differences of the force, on a disordered drop (jitter 0.2 l0, so
    that strains of both signs, the strain clip and pairs near both cut-offs occur),
@@ -213,6 +230,7 @@ int main(void)
 		cmocka_unit_test(test_energy_budget_order),
 		cmocka_unit_test(test_energy_with_surface_tension),
 		cmocka_unit_test(test_full_implicit),
+		cmocka_unit_test(test_timing_partition),
 		cmocka_unit_test(test_full_hessian),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
