@@ -7,8 +7,10 @@
 # ms_per_step): neighbour search, the other per-step fields, explicit forces, the
 # preconditioner's assembly, symbolic analysis, numeric factorisation and triangular
 # solves, and the Krylov iterations (operator and Hessian products, dot products).
-# Then the ratio of the full-implicit step to the symplectic one, median of the
-# per-round ratios. The N-scaling (10^3 to 10^5 particles) is verify/bench_scale.sh
+# Then the ratio of the full-implicit step to the symplectic one, and of the
+# supernodal factorisation to the simplicial one under the full-implicit step
+# (factorisation = auto keeps simplicial at this size: solver/precond.h), medians of
+# the per-round ratios. The N-scaling (10^3 to 10^5 particles) is verify/bench_scale.sh
 # (make bench-scale).
 B=${1:-build}
 RUNS=${RUNS:-3}
@@ -17,16 +19,17 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 t_end=$(awk "BEGIN {print $STEPS * 0.001}")
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-confs="symplectic:woodbury full_implicit:woodbury symplectic:block_jacobi"
+confs="symplectic:woodbury full_implicit:woodbury full_implicit:woodbury:supernodal symplectic:block_jacobi"
 parts="total neighbour_search fields forces assembly analysis factorisation triangular_solves krylov"
 k=0
 while [ $k -lt "$RUNS" ]; do
   for conf in $confs; do
-    integ=${conf%%:*} pc=${conf#*:}
+    integ=${conf%%:*} pc=${conf#*:} fac=simplicial
+    case $pc in *:*) fac=${pc#*:} pc=${pc%%:*} ;; esac
     # block Jacobi needs ~450 iterations a step: one run of it is enough to see that
     [ "$pc" = block_jacobi ] && [ $k -gt 0 ] && continue
     OMP_NUM_THREADS=1 "$B/mpf" verify/droplet_oscillation.ini --out "$T/run" --quiet \
-      --set t_end="$t_end" --set snapshot_every=0 --set integrator="$integ" --set preconditioner="$pc" || exit 1
+      --set t_end="$t_end" --set snapshot_every=0 --set integrator="$integ" --set preconditioner="$pc" --set factorisation="$fac" || exit 1
     j="$T/run/run.json"
     sed -n 's/.*"us_per_particle_step": \([0-9.e+-]*\).*/\1/p' "$j" >> "$T/$conf.us"
     sed -n 's/.*"mean_iterations": \([0-9.e+-]*\).*/\1/p' "$j" >> "$T/$conf.it"
@@ -37,15 +40,17 @@ while [ $k -lt "$RUNS" ]; do
   k=$((k + 1))
 done
 printf "droplet R = 0.3, 2809 particles, %s steps, medians of %s interleaved runs (block Jacobi: 1)\n" "$STEPS" "$RUNS"
-printf "%-26s %9s %7s |" "configuration" "us/p-step" "iters"
+printf "%-34s %9s %7s |" "configuration" "us/p-step" "iters"
 for p in $parts; do printf " %8.8s" "$p"; done
-printf "\n%-26s %9s %7s |" "" "" ""
+printf "\n%-34s %9s %7s |" "" "" ""
 for p in $parts; do printf " %8s" "ms"; done
 printf "\n"
 for conf in $confs; do
-  printf "%-26s %9.3f %7.1f |" "$(echo "$conf" | tr : ' ')" "$(median < "$T/$conf.us")" "$(median < "$T/$conf.it")"
+  printf "%-34s %9.3f %7.1f |" "$(echo "$conf" | tr : ' ')" "$(median < "$T/$conf.us")" "$(median < "$T/$conf.it")"
   for p in $parts; do printf " %8.3f" "$(median < "$T/$conf.$p")"; done
   printf "\n"
 done
 paste "$T/full_implicit:woodbury.us" "$T/symplectic:woodbury.us" | awk '{print $1 / $2}' > "$T/ratio"
 printf "full_implicit / symplectic, median of the per-round ratios: %.2f\n" "$(median < "$T/ratio")"
+paste "$T/full_implicit:woodbury:supernodal.us" "$T/full_implicit:woodbury.us" | awk '{print $1 / $2}' > "$T/ratio_sn"
+printf "full_implicit: supernodal / simplicial factorisation, median of the per-round ratios: %.2f\n" "$(median < "$T/ratio_sn")"
