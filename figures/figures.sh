@@ -237,7 +237,7 @@ if [ -s "$O/bench/scale.dat" ] && head -1 "$O/bench/scale.dat" | grep -q '^# N u
 elif [ -s "$O/bench/scale.dat" ]; then
 	note scale "$O/bench/scale.dat has the columns of before 2026-12-17 (one CHOLMOD column): run make bench-scale again"
 else
-	note scale "not yet run: no $O/bench/scale.dat (make bench-scale, about 45 minutes)"
+	note scale "not yet run: no $O/bench/scale.dat (make bench-scale, about 40 minutes)"
 fi
 
 nf=0
