@@ -102,6 +102,15 @@ static void test_energy_with_surface_tension(void **state)
 	}
 }
 
+/* struct timing's partition (sim.h): search is a part of neighbour, and the
+   preconditioner's parts are parts of solve. */
+static void check_timing(const struct timing *t)
+{
+	assert_true(t->search > 0 && t->search <= t->neighbour);
+	assert_true(t->forces >= 0 && t->solve >= 0);
+	assert_true(t->assembly + t->analysis + t->factorisation + t->triangular <= t->solve);
+}
+
 /* Full-implicit (backward Euler) is dissipative: E_mech + dissipated never rises
    above its start, beyond the Newton tolerance (1e-6 relative residual, whose energy
    error is of that order of E0); linear momentum stays conserved (every force is an
@@ -131,14 +140,9 @@ static void full_implicit_case(const char *extra)
 		      extra, rise / e0, dp, (double)s.iters_total / 200);
 	assert_true(rise <= 1e-6 * fabs(e0));  /* a pair model's E0 is a negative binding energy */
 	assert_true(dp <= 1e-10);
-	/* struct timing's partition (sim.h): search is a part of neighbour and the
-	   preconditioner's parts are parts of solve (before 2026-12-17 the Newton
-	   iterates' list checks were counted in search and in solve, and run.json's
-	   "fields" = neighbour - search went negative) */
-	const struct timing *t = &s.tm;
-	assert_true(t->search >= 0 && t->search <= t->neighbour);
-	assert_true(t->forces >= 0 && t->solve >= 0);
-	assert_true(t->assembly + t->analysis + t->factorisation + t->triangular <= t->solve);
+	/* before 2026-12-17 the Newton iterates' list checks were counted in search and
+	   in solve, and run.json's "fields" = neighbour - search went negative */
+	check_timing(&s.tm);
 	sim_free(&s);
 	(void)b;
 }
@@ -152,10 +156,10 @@ static void test_full_implicit(void **state)
 	full_implicit_case("surface_model = pairwise\npair_strength = 1");
 }
 
-/* struct timing's partition (sim.h) after one symplectic step: search is a part of
-   neighbour. The initial list build of sim_init used to be counted in search and not
-   in neighbour, so run.json's "fields" (neighbour - search) went negative in short
-   runs (5 steps of the R = 0.3 drop: -0.32 ms). */
+/* struct timing's partition (check_timing) after one symplectic step. The initial
+   list build of sim_init used to be counted in search and not in neighbour, so
+   run.json's "fields" (neighbour - search) went negative in short runs (5 steps of
+   the R = 0.3 drop: -0.32 ms). */
 static void test_timing_partition(void **state)
 {
 	(void)state;
@@ -165,7 +169,7 @@ static void test_timing_partition(void **state)
 	struct mpf_error err = { 0 };
 	if (sim_step(&s, &err))
 		fail_msg("step: %s", err.msg);
-	assert_true(s.tm.search > 0 && s.tm.search <= s.tm.neighbour);
+	check_timing(&s.tm);
 	sim_free(&s);
 }
 

@@ -50,7 +50,7 @@ for conf in $confs; do
   for p in $parts; do printf " %8.3f" "$(median < "$T/$conf.$p")"; done
   printf "\n"
 done
-paste "$T/full_implicit:woodbury.us" "$T/symplectic:woodbury.us" | awk '{print $1 / $2}' > "$T/ratio"
-printf "full_implicit / symplectic, median of the per-round ratios: %.2f\n" "$(median < "$T/ratio")"
-paste "$T/full_implicit:woodbury:supernodal.us" "$T/full_implicit:woodbury.us" | awk '{print $1 / $2}' > "$T/ratio_sn"
-printf "full_implicit: supernodal / simplicial factorisation, median of the per-round ratios: %.2f\n" "$(median < "$T/ratio_sn")"
+# ratio A B LABEL: the median over the rounds of configuration A's time over B's
+ratio() { printf "%s, median of the per-round ratios: %.2f\n" "$3" "$(paste "$T/$1.us" "$T/$2.us" | awk '{print $1 / $2}' | median)"; }
+ratio full_implicit:woodbury symplectic:woodbury "full_implicit / symplectic"
+ratio full_implicit:woodbury:supernodal full_implicit:woodbury "full_implicit: supernodal / simplicial factorisation"
