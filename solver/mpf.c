@@ -120,7 +120,7 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 	}
 	fprintf(f, "  \"preconditioner\": \"%s\",\n", precond_name(s->precond));
 	fprintf(f, "  \"preconditioner_factorisations\": %ld,\n", woodbury_factorisations(s->pc));
-	fprintf(f, "  \"factorisation\": \"%s\",\n  \"blas\": \"%s\",\n", factor_name(s->factor), precond_blas());
+	fprintf(f, "  \"factorisation\": \"%s\",\n  \"blas\": \"%s\",\n", precond_factor_name(s->precond, s->factor), precond_blas());
 	fprintf(f, "  \"inner_iterations\": %.4g,\n", woodbury_inner_iterations(s->pc));
 	fprintf(f, "  \"N0\": %.12g,\n  \"M0\": %.12g,\n  \"Ns0\": %.12g,\n  \"Cn\": %.12g,\n"
 		"  \"kappa\": %.12g,\n  \"lambda\": %.12g,\n  \"rho0\": %.12g,\n  \"dt_limit_surface\": %.6g,\n",

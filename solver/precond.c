@@ -294,6 +294,11 @@ const char *factor_name(int factor)
 	return factor >= 0 && factor <= FACTOR_AUTO ? names[factor] : "?";
 }
 
+const char *precond_factor_name(int preconditioner, int factor)
+{
+	return preconditioner == PRECOND_WOODBURY ? factor_name(factor) : "none";
+}
+
 const char *precond_blas(void)
 {
 	static char name[64];

@@ -100,6 +100,9 @@ const char *precond_name(int preconditioner);
 #define FACTOR_AUTO_SUPERNODAL 10000
 int factor_resolve(int factorisation, size_t n, int openblas);
 const char *factor_name(int factor);
+/* The factorisation a run used, for run.json: factor_name(factor) under the CHOLMOD
+   preconditioner (woodbury), "none" under the others, which factorise nothing. */
+const char *precond_factor_name(int preconditioner, int factor);
 /* Whether CHOLMOD's BLAS is OpenBLAS, and its name: "OpenBLAS <core>" or "other". */
 int precond_have_openblas(void);
 const char *precond_blas(void);

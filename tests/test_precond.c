@@ -233,6 +233,12 @@ static void test_factor_auto(void **state)
 	assert_int_equal(factor_resolve(FACTOR_SUPERNODAL, 10, 0), FACTOR_SUPERNODAL);
 	assert_int_equal(factor_resolve(FACTOR_SIMPLICIAL, 100 * nc, 1), FACTOR_SIMPLICIAL);
 	assert_string_equal(factor_name(FACTOR_SUPERNODAL), "supernodal");
+	/* run.json names a factorisation only where one is made */
+	assert_string_equal(precond_factor_name(PRECOND_WOODBURY, FACTOR_SUPERNODAL), "supernodal");
+	assert_string_equal(precond_factor_name(PRECOND_WOODBURY, FACTOR_SIMPLICIAL), "simplicial");
+	assert_string_equal(precond_factor_name(PRECOND_WOODBURY_AMG, FACTOR_SUPERNODAL), "none");
+	assert_string_equal(precond_factor_name(PRECOND_BLOCK_JACOBI, FACTOR_SIMPLICIAL), "none");
+	assert_string_equal(precond_factor_name(PRECOND_NONE, FACTOR_SIMPLICIAL), "none");
 	struct sim s;
 	sim_from_text(&s, TABLE1 "fluid_disk = 0 0 0.1\nt_end = 1\n");
 	assert_int_equal(s.c.factorisation, FACTOR_AUTO);
