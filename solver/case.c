@@ -78,7 +78,7 @@ static const struct key keys[] = {
 	{ "factorisation", K_ENUM, OFF(factorisation), 1, 0, 0, 0, factors, 0,
 	  "woodbury: CHOLMOD simplicial LDL' (no BLAS) | supernodal LL' (BLAS) | auto (supernodal from 10^4 particles with OpenBLAS)" },
 	{ "refactor_iterations", K_INT, OFF(refactor_iterations), 1, 0, 1e7, 0, NULL, 0,
-	  "woodbury: keep the factor while a solve takes at most this many iterations (0: every step)" },
+	  "symplectic step, woodbury: keep the factor while a solve takes at most this many iterations (0: a new factor every step; an older one costs ~100 times the iterations)" },
 	{ "tolerance", K_DOUBLE, OFF(tolerance), 1, 0, 1e-2, POS, NULL, 0, "relative residual of the implicit solve" },
 	{ "max_iterations", K_INT, OFF(max_iterations), 1, 1, 1e7, 0, NULL, 0, "iteration limit of the implicit solve" },
 	{ "newton_max", K_INT, OFF(newton_max), 1, 1, 100, 0, NULL, 0, "full_implicit: Newton steps per time step at most" },
