@@ -231,11 +231,18 @@ static int set_key(struct parse_ctx *x, const char *name, const char *value)
 	char *base = (char *)x->c + k->off;
 	double v[4];
 	switch (k->type) {
-	case K_STRING:
-		if (strlen(value) >= 32 && k->off == OFF(surface_model))
-			return handler_error(x, name, "value '%s' too long", value);
-		snprintf(base, k->off == OFF(name) ? sizeof x->c->name : 32, "%s", value);
+	case K_STRING: {
+		/* refused, not cut: a cut value could end in a blank, which case_write then
+		   writes and the parser trims (make fuzz found it with a 200-character name) */
+		size_t cap = k->off == OFF(name) ? sizeof x->c->name : 32;
+		if (strlen(value) >= cap) {
+			char d[96];
+			snprintf(d, sizeof d, "value too long (%zu characters; at most %zu)", strlen(value), cap - 1);
+			return handler_error(x, name, "%s", d);
+		}
+		snprintf(base, cap, "%s", value);
 		break;
+	}
 	case K_ENUM: {
 		int found = -1;
 		for (int e = 0; k->enums[e]; e++)

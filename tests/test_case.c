@@ -34,6 +34,16 @@ static void test_bad_files(void **state)
 	expect_error("[solver]\ndt = 1\n", (const char *[]){ "bad.ini:2:", "section", NULL });
 	expect_error(TABLE1 "t_end = 1\n", (const char *[]){ "no fluid", NULL });
 	expect_error("dt = 0.001\n", (const char *[]){ "missing required key", NULL });
+	/* a text value that does not fit is refused, not cut (a cut one may end in a blank,
+	   and case_write's text then parses to another case: make fuzz) */
+	char longname[200];
+	memset(longname, 'x', sizeof longname);
+	memcpy(longname, "name = ", 7);
+	memcpy(longname + 133, " t = \n", 7);
+	longname[140] = '\0';
+	expect_error(longname, (const char *[]){ "bad.ini:1:", "'name'", "too long", "at most 127", NULL });
+	expect_error("surface_model = manybody_with_a_very_long_suffix_xyz\n",
+		     (const char *[]){ "bad.ini:1:", "'surface_model'", "too long", "at most 31", NULL });
 	expect_error("include = nowhere.ini\n", (const char *[]){ "bad.ini:1:", "'include'", "nowhere.ini", "cannot open", NULL });
 	struct case_params c;
 	struct mpf_error err = { 0 };
