@@ -115,7 +115,8 @@ test-sanitize:
 # $(B)/fuzz/fuzz_case FILE. Its packages (clang, libFuzzer) come with .ci/deps fuzz.
 FUZZ_TIME  := 60
 FUZZ_CC    := clang
-FUZZ_SEEDS := $(wildcard verify/*.ini verify/study/*.ini reference/*.ini)
+# tests/fuzz_found: inputs that once failed (a file per finding), replayed by every run
+FUZZ_SEEDS := $(wildcard verify/*.ini verify/study/*.ini reference/*.ini tests/fuzz_found/*)
 FUZZ_DIR    = $(abspath $(B))/fuzz
 $(B)/.deps-fuzz: .ci/deps
 	@mkdir -p $(B)
