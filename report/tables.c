@@ -63,7 +63,7 @@ static const char *check_doc(const char *name, struct json_object *c)
 		{"conservation", "momentum and energy budget conserved (E_kin + E_P + E_s + E_g + dissipated)"},
 		{"energy", "the mechanical energy does not grow (thermodynamic consistency)"},
 		{"es_final", "surface energy of the final state against the frozen-lattice estimate"},
-		{"galilean", "Galilean invariance: a translated run gives the same sigma"},
+		{"galilean", "Galilean invariance: a translated run stays with realisation 1 as long as realisation 2 (perturbed by 1e-9 l0) does"},
 		{"converge", "the implicit solve reached its tolerance"},
 		{"status", "every run finished"},
 		{"runs", "every run finished"},

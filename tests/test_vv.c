@@ -165,6 +165,30 @@ static void expect_case_error(const char *verify, const char *frag1, const char 
 		fail_msg("message '%s' lacks '%s' or '%s'", err.msg, frag1, frag2);
 }
 
+/* The Galilean check's value: the time realisation 2 (perturbed by order 1e-9 l0) takes
+   to part from realisation 1, over the time the translated copy takes; at most 1 passes.
+   The runs of record part at 0.77 and 0.83. */
+static void test_galilean_value(void **state)
+{
+	(void)state;
+	assert_float_equal(vv_galilean_value(0.83, 0.77), 0.77 / 0.83, 1e-15);
+	assert_true(vv_galilean_value(0.83, 0.77) <= 1.0);
+	/* a frame-dependent force parts the copy at once: fails */
+	assert_true(vv_galilean_value(0.01, 0.77) > 1.0);
+	/* the copy never parts within the run: passes */
+	assert_true(vv_galilean_value(INFINITY, 0.77) == 0.0);
+	/* the copy parts, realisation 2 never does: fails */
+	assert_true(isinf(vv_galilean_value(0.83, INFINITY)));
+	/* a missing run cannot pass */
+	assert_true(isnan(vv_galilean_value(NAN, 0.77)));
+	assert_true(isnan(vv_galilean_value(0.83, NAN)));
+	struct vv_checks ck = { 0 };
+	assert_true(vv_check_add(&ck, "g", vv_galilean_value(0.83, 0.77), 0, 1.0, 1, "x")->pass);
+	assert_false(vv_check_add(&ck, "g", vv_galilean_value(0.3, 0.77), 0, 1.0, 1, "x")->pass);
+	assert_false(vv_check_add(&ck, "g", vv_galilean_value(NAN, 0.77), 0, 1.0, 1, "x")->pass);
+	free(ck.c);
+}
+
 static void test_case_errors(void **state)
 {
 	(void)state;
@@ -704,6 +728,7 @@ int main(void)
 		cmocka_unit_test(test_correlated_errors),
 		cmocka_unit_test(test_drift),
 		cmocka_unit_test(test_energy_measures),
+		cmocka_unit_test(test_galilean_value),
 		cmocka_unit_test_setup_teardown(test_case_errors, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_case_runs, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_gate, tmp_setup, tmp_teardown),

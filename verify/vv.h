@@ -129,6 +129,10 @@ struct vv_checks {
 	struct vv_check *c;
 	size_t n, cap;
 };
+/* The Galilean check's value from the times at which the translated copy and
+   realisation 2 part from realisation 1 (INFINITY: never within the run; NaN: no
+   run): t_perturbed / t_translated, 0 when the copy never parts; it passes at most 1. */
+double vv_galilean_value(double t_translated, double t_perturbed);
 /* Add a check; pass is decided here from value, limit and upper (NaN fails). */
 struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double value, double sd,
 			      double limit, int upper, const char *fmt, ...)

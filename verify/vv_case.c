@@ -27,7 +27,7 @@ static const struct vkey vkeys[] = {
 	{ "method", T_WORD, F(method), 0, 0, "analysis: oscillation | laplace | menisci | film" },
 	{ "data_name", T_WORD, F(data_name), 0, 0, "stem of the figure-data files (default: the case name)" },
 	{ "checks", T_WORDS, F(checks), 0, 0, "checks that apply: kernel clustering conservation es_final" },
-	{ "galilean", T_WORD, F(galilean), 0, 0, "variant whose sigma must equal realisation 1's (Galilean invariance)" },
+	{ "galilean", T_WORD, F(galilean), 0, 0, "variant that must stay with realisation 1 at least as long as realisation 2 does (Galilean invariance)" },
 	{ "known", T_KNOWN, F(known), 0, 0, "CHECK TEXT: why CHECK is known to fail (repeatable; shown with the failure)" },
 	{ "realisations", T_INT, F(realisations), 1, VV_MAX_REAL, "runs per radius, seeds 1..K" },
 	{ "perturb", T_NUM, F(perturb), 0, 0.5, "perturbation of the initial sites, units of l0" },

@@ -2,7 +2,7 @@
    kernel       the operators on a benchmark's initial lattice, in-process (libsolver)
    clustering   smallest pair distance >= 0.5 l0 (MODEL.md's rule for a credible reading)
    conservation momenta, energy budget and monotone mechanical energy of a free drop
-   galilean     a translated copy gives the same sigma
+   galilean     a translated copy tracks realisation 1 as long as a 1e-9 l0 perturbation does
    es_final     the surface energy of the final state sits at the surface (seed Fig. 5)
    and always runs_ok: every planned run finished. */
 #include <math.h>
@@ -302,7 +302,8 @@ static int conservation_checks(const struct vv_case *vc, const struct vv_run *ru
 }
 
 /* First time at which two runs' x radii differ by more than 1e-6 of the radius: how
-   long a run tracks another before round-off differences have grown (chaos). */
+   long a run tracks another before round-off differences have grown (chaos).
+   INFINITY when they never do within their common series, NaN when one is unreadable. */
 static double departure(const struct vv_run *a, const struct vv_run *b)
 {
 	struct data_series s, q;
@@ -312,13 +313,24 @@ static double departure(const struct vv_run *a, const struct vv_run *b)
 		return NAN;
 	if (!read_series(b, &q, &e)) {
 		const double *ta = data_series_col(&s, "t"), *ra = data_series_col(&s, "rx"), *rb = data_series_col(&q, "rx");
-		for (size_t k = 0; ta && ra && rb && k < s.n && k < q.n && isnan(t); k++)
+		if (ta && ra && rb && s.n > 0 && q.n > 0)
+			t = INFINITY;
+		for (size_t k = 0; ta && ra && rb && k < s.n && k < q.n && isinf(t); k++)
 			if (fabs(ra[k] - rb[k]) > 1e-6 * ra[0])
 				t = ta[k];
 		data_series_free(&q);
 	}
 	data_series_free(&s);
 	return t;
+}
+
+double vv_galilean_value(double t_translated, double t_perturbed)
+{
+	if (isnan(t_translated) || isnan(t_perturbed))
+		return NAN;
+	if (isinf(t_translated))
+		return 0.0;
+	return t_perturbed / t_translated;
 }
 
 static void galilean_check(const struct vv_case *vc, const struct vv_run *runs, int nruns, const struct vv_bench *b,
@@ -339,11 +351,22 @@ static void galilean_check(const struct vv_case *vc, const struct vv_run *runs, 
 	double dt = r1 && rt ? departure(r1, rt) : NAN, d2 = r1 && r2 ? departure(r1, r2) : NAN;
 	char nm[96];
 	name_of(nm, sizeof nm, vc, "galilean");
-	/* chaos alone spreads the value like the difference of two realisations */
-	vv_check_add(ck, nm, fabs(st - s1) / s1, sqrt(2.0) * b->sigma_spread / b->sigma, 0.01, 1,
-		     "|sigma(%s) - sigma(s1)| / sigma(s1): %.5g vs %.5g (realisation spread %.2g%%); the x radii part "
-		     "by 1e-6 R at t = %g (translated) and t = %g (realisation 2)", vc->galilean, st, s1,
-		     100 * b->sigma_spread / b->sigma, dt, d2);
+	/* The runs are chaotic: any difference grows until the copy parts from s1 like another
+	   realisation, and from then on their sigmas differ as two realisations' do (about
+	   sqrt(2) x the realisation spread, 3.4% on the paper's drop). So sigma cannot show
+	   invariance to better than that. Until 2026-12-18 this check held |sigma(copy) -
+	   sigma(s1)| / sigma(s1) to 1%: it passed on the runs of record (0.0043) and failed
+	   both harmless rebuilds (fused multiply-adds 0.0377, supernodal factorisation 0.0179;
+	   README, The gate). The rule now: the translated copy must stay with s1 at least as
+	   long as realisation 2 does, whose particles start displaced from s1's by amounts of
+	   order 1e-9 l0 (perturb); parting means x radii more than 1e-6 R apart. A force that depends on the frame parts the copy at once; a translation
+	   that changes the trajectory by less than that perturbation passes. The sigma
+	   difference stays in the detail. */
+	vv_check_add(ck, nm, vv_galilean_value(dt, d2), 0, 1.0, 1,
+		     "t_part(realisation 2) / t_part(%s): the x radii part from s1's by 1e-6 R at t = %g (%s) "
+		     "and t = %g (realisation 2, displaced by order 1e-9 l0 at the start); sigma %.5g (%s) vs %.5g (s1), %.2g%% apart "
+		     "(realisation spread %.2g%%)", vc->galilean, dt, vc->galilean, d2, st, vc->galilean, s1,
+		     100 * fabs(st - s1) / s1, 100 * b->sigma_spread / b->sigma);
 }
 
 /* The surface energy per particle of a final state: the share within r_es of the
