@@ -233,7 +233,7 @@ static int set_key(struct parse_ctx *x, const char *name, const char *value)
 	switch (k->type) {
 	case K_STRING: {
 		/* refused, not cut: a cut value could end in a blank, which case_write then
-		   writes and the parser trims (make fuzz found it with a 200-character name) */
+		   writes and the parser trims (make fuzz found it with a 182-character name) */
 		size_t cap = k->off == OFF(name) ? sizeof x->c->name : 32;
 		if (strlen(value) >= cap) {
 			char d[96];
