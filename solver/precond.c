@@ -175,8 +175,8 @@ int woodbury_setup(struct sim *s, struct mpf_error *err)
 			   + 5.5 and 11.8 + 4.2; nrelax 32, 96, 256 with zrelax 0.9, 0.3, 0.1:
 			   12.7 + 6.5 and 11.2 + 5.1; nrelax 64, 192, 512 with zrelax 0.9, 0.5,
 			   0.2: 15.0 + 10.3 and 12.2 + 7.7; the defaults again: 13.0 + 4.0 and
-			   13.9 + 4.0. What larger supernodes save in the factorisation the triangular
-			   solves lose, within the rounds' spread. */
+			   13.9 + 4.0. What larger supernodes save in the factorisation the
+			   triangular solves lose, within the rounds' spread. */
 		}
 		w->cm.print = 0;
 		w->cm.error_handler = NULL;

@@ -10,8 +10,8 @@
 # Then the ratio of the full-implicit step to the symplectic one, and of the
 # supernodal factorisation to the simplicial one under the full-implicit step
 # (factorisation = auto keeps simplicial at this size: solver/precond.h), medians of
-# the per-round ratios, and the 10,000 steps of the paper's droplet at the medians. The N-scaling (10^3 to 10^5 particles) is verify/bench_scale.sh
-# (make bench-scale).
+# the per-round ratios, and the 10,000 steps of the paper's droplet at the medians.
+# The N-scaling (10^3 to 10^5 particles) is verify/bench_scale.sh (make bench-scale).
 B=${1:-build}
 RUNS=${RUNS:-3}
 STEPS=${STEPS:-300}

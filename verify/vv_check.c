@@ -359,9 +359,10 @@ static void galilean_check(const struct vv_case *vc, const struct vv_run *runs, 
 	   both harmless rebuilds (fused multiply-adds 0.0377, supernodal factorisation 0.0179;
 	   README, The gate). The rule now: the translated copy must stay with s1 at least as
 	   long as realisation 2 does, whose particles start displaced from s1's by amounts of
-	   order 1e-9 l0 (perturb); parting means x radii more than 1e-6 R apart. A force that depends on the frame parts the copy at once; a translation
-	   that changes the trajectory by less than that perturbation passes. The sigma
-	   difference stays in the detail. */
+	   order 1e-9 l0 (perturb); parting means x radii more than 1e-6 R apart. A force
+	   that depends on the frame parts the copy at once; a translation that changes the
+	   trajectory by less than that perturbation passes. The sigma difference stays in
+	   the detail. */
 	vv_check_add(ck, nm, vv_galilean_value(dt, d2), 0, 1.0, 1,
 		     "t_part(realisation 2) / t_part(%s): the x radii part from s1's by 1e-6 R at t = %g (%s) "
 		     "and t = %g (realisation 2, displaced by order 1e-9 l0 at the start); sigma %.5g (%s) vs %.5g (s1), %.2g%% apart "
