@@ -189,6 +189,17 @@ static const struct key *key_find(const char *name)
 	return NULL;
 }
 
+const char *case_enum_name(const char *key, int value)
+{
+	const struct key *k = key_find(key);
+	if (!k || k->type != K_ENUM || value < 0)
+		return "?";
+	for (int e = 0; k->enums[e]; e++)
+		if (e == value)
+			return k->enums[e];
+	return "?";
+}
+
 static int parse_numbers(const char *s, double *out, int count)
 {
 	const char *p = s;

@@ -101,6 +101,9 @@ void case_print_keys(FILE *f);
 void case_write(const struct case_params *c, FILE *f);
 
 const char *case_integrator_name(int integ);
+/* The name of value `value` of the enumerated key `key` ("?" if none), as case files
+   spell it: the one table of names (precond_name and factor_name use it). */
+const char *case_enum_name(const char *key, int value);
 
 /* Whether the case text gave the key (1) or it holds its default (0). */
 int case_given(const struct case_params *c, const char *key);

@@ -299,8 +299,7 @@ int precond_have_openblas(void)
 
 const char *factor_name(int factor)
 {
-	static const char *const names[] = { "simplicial", "supernodal", "auto" };
-	return factor >= 0 && factor <= FACTOR_AUTO ? names[factor] : "?";
+	return case_enum_name("factorisation", factor);
 }
 
 const char *precond_factor_name(int preconditioner, int factor)
@@ -319,6 +318,5 @@ const char *precond_blas(void)
 
 const char *precond_name(int preconditioner)
 {
-	static const char *const names[] = { "woodbury", "block_jacobi", "none", "woodbury_amg", "auto" };
-	return preconditioner >= 0 && preconditioner <= PRECOND_AUTO ? names[preconditioner] : "?";
+	return case_enum_name("preconditioner", preconditioner);
 }

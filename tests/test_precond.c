@@ -233,6 +233,13 @@ static void test_factor_auto(void **state)
 	assert_int_equal(factor_resolve(FACTOR_SUPERNODAL, 10, 0), FACTOR_SUPERNODAL);
 	assert_int_equal(factor_resolve(FACTOR_SIMPLICIAL, 100 * nc, 1), FACTOR_SIMPLICIAL);
 	assert_string_equal(factor_name(FACTOR_SUPERNODAL), "supernodal");
+	assert_string_equal(factor_name(FACTOR_AUTO), "auto");
+	assert_string_equal(factor_name(FACTOR_AUTO + 1), "?");
+	/* the names come from the case file's table of values (case_enum_name) */
+	assert_string_equal(precond_name(PRECOND_WOODBURY_AMG), "woodbury_amg");
+	assert_string_equal(precond_name(PRECOND_AUTO), "auto");
+	assert_string_equal(precond_name(-1), "?");
+	assert_string_equal(case_enum_name("dt", 0), "?");
 	/* run.json names a factorisation only where one is made */
 	assert_string_equal(precond_factor_name(PRECOND_WOODBURY, FACTOR_SUPERNODAL), "supernodal");
 	assert_string_equal(precond_factor_name(PRECOND_WOODBURY, FACTOR_SIMPLICIAL), "simplicial");

@@ -315,7 +315,7 @@ static double departure(const struct vv_run *a, const struct vv_run *b)
 		const double *ta = data_series_col(&s, "t"), *ra = data_series_col(&s, "rx"), *rb = data_series_col(&q, "rx");
 		if (ta && ra && rb && s.n > 0 && q.n > 0)
 			t = INFINITY;
-		for (size_t k = 0; ta && ra && rb && k < s.n && k < q.n && isinf(t); k++)
+		for (size_t k = 0; isinf(t) && k < s.n && k < q.n; k++)
 			if (fabs(ra[k] - rb[k]) > 1e-6 * ra[0])
 				t = ta[k];
 		data_series_free(&q);
