@@ -512,6 +512,40 @@ static void test_gate(void **state)
 	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 1, &none, &r, &err), MPF_OK);
 	assert_false(r.regression_pass);
 	free(ge);
+	/* a failing count (vv_check.count) is recorded as "fail" and held to failing: another
+	   count that still fails passes the line, a count of 0 (the check passes) fails it */
+	struct vv_checks cc = { 0 };
+	vv_check_add(&cc, "a.equilibrium", 3, 0, 0, 1, "count")->count = 1;
+	vv_check_add(&cc, "a.drift", 3, 0.1, 0, 1, "a value");
+	f = open_memstream(&text, &len);
+	assert_int_equal(vv_gate_record(f, gate, "ci", b, 1, &cc), MPF_OK);
+	fclose(f);
+	assert_non_null(strstr(text, "a.equilibrium = fail  # value 3, a count: held to failing\n"));
+	assert_non_null(strstr(text, "a.drift = 3 0.4\n"));
+	char whole[1024];
+	snprintf(whole, sizeof whole, "[regression]\nk_sd = 4\n[reproduction]\nbenchmarks = a\n%s", text);
+	const char *rec = tmp_write("gatec.ini", whole);
+	free(text);
+	struct vv_table *gc = calloc(1, sizeof *gc);
+	assert_int_equal(vv_table_load(gc, rec, &err), MPF_OK);
+	b[0].sigma = 0.040;
+	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
+	assert_true(r.regression_pass);
+	cc.c[0].value = 2;  /* 2 of 3 still drifting: still failing */
+	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
+	assert_true(r.regression_pass);
+	cc.c[1].value = 2;  /* the value that is not a count is held to its tolerance */
+	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
+	assert_false(r.regression_pass);
+	assert_non_null(strstr(r.failures[0], "a.drift = 2 outside"));
+	cc.c[1].value = 3;
+	cc.c[0].value = 0;
+	cc.c[0].pass = 1;   /* every realisation settled */
+	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
+	assert_false(r.regression_pass);
+	assert_non_null(strstr(r.failures[0], "a.equilibrium = 0 passes its check (recorded failing)"));
+	free(cc.c);
+	free(gc);
 	vv_bench_free(&b[0]);
 	/* gate.ini rejects unknown keys, naming file and line */
 	assert_int_not_equal(vv_table_load(gate, tmp_write("gate.ini", "[regression]\nk_sd = 4\nslack = 2\n"), &err),

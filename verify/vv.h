@@ -122,6 +122,8 @@ void vv_bench_realisations(struct vv_bench *b);
 struct vv_check {
 	char name[96];
 	int pass, upper;               /* upper: pass when value <= limit (else value >= limit) */
+	int count;                     /* value counts realisations, radii or runs: failing, it is
+					  recorded as "fail" and held to failing (vv_gate.c) */
 	double value, limit, sd;       /* sd over realisations (0 when deterministic) */
 	char reason[768];
 };

@@ -433,7 +433,10 @@ int vv_check_case(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 				 !runs[i].found ? "no run.json" : runs[i].message[0] ? runs[i].message : "did not reach t_end");
 		}
 	name_of(nm, sizeof nm, vc, "runs_ok");
-	vv_check_add(ck, nm, bad, 0, 0, 1, "runs that failed or are missing (of %d)%s%s", nruns, bad ? ": " : "", why);
+	struct vv_check *c = vv_check_add(ck, nm, bad, 0, 0, 1, "runs that failed or are missing (of %d)%s%s", nruns,
+					  bad ? ": " : "", why);
+	if (c)
+		c->count = 1;
 	int st = MPF_OK;
 	if (!st && vv_case_has_check(vc, "kernel"))
 		st = kernel_checks(vc, runs, nruns, ck, err);

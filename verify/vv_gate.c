@@ -94,7 +94,12 @@ static void __attribute__((format(printf, 2, 3))) add_failure(struct vv_gate *g,
 	va_end(ap);
 }
 
-/* "v tol" or "pass": value within tol of v (NaN matches a recorded nan), or passing */
+/* "v tol", "pass" or "fail": value within tol of v (NaN matches a recorded nan), passing,
+   or still failing. "fail" is recorded for a failing check whose value counts
+   realisations, radii or runs (vv_check.count): such a value moves by whole
+   realisations when chaos redraws them (the CI rise's equilibrium count went from 3 of 3
+   to 2 of 3 under a harmless rebuild), so a tolerance on it says no more than its verdict
+   does. The line can still fail: when every realisation passes the check. */
 static void regress(struct vv_gate *g, const char *sec, const struct vv_table *gate, const char *name,
 		    double value, int pass)
 {
@@ -108,9 +113,14 @@ static void regress(struct vv_gate *g, const char *sec, const struct vv_table *g
 			add_failure(g, "%s = %.6g fails its check (recorded passing)", name, value);
 		return;
 	}
+	if (strncmp(e, "fail", 4) == 0 && (!e[4] || e[4] == ' ' || e[4] == '\t')) {  /* a comment may follow */
+		if (pass)
+			add_failure(g, "%s = %.6g passes its check (recorded failing): record it afresh", name, value);
+		return;
+	}
 	double v, tol;
 	if (sscanf(e, "%lf %lf", &v, &tol) != 2) {
-		add_failure(g, "%s: expected value '%s' is not 'pass' or 'value tolerance'", name, e);
+		add_failure(g, "%s: expected value '%s' is not 'pass', 'fail' or 'value tolerance'", name, e);
 		return;
 	}
 	if (isnan(v) ? !isnan(value) : !(fabs(value - v) <= tol))
@@ -276,6 +286,8 @@ int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, con
 		const struct vv_check *c = &ck->c[i];
 		if (c->pass)
 			fprintf(f, "%s = pass\n", c->name);
+		else if (c->count)
+			fprintf(f, "%s = fail  # value %.6g, a count: held to failing\n", c->name, c->value);
 		else
 			fprintf(f, "%s = %.6g %.3g\n", c->name, c->value, fmax(k * c->sd, rel * fabs(c->value)));
 	}

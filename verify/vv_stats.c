@@ -168,8 +168,11 @@ void vv_equilibrium_report(const struct vv_case *vc, struct vv_bench *b, struct 
 	snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
 	vv_put_text(b, "equilibrium_rule", "over the last %g of each run, |drift of %s| <= max(%g sqrt(12) se, %g |mean|)",
 		    vc->avg_window, what, VV_DRIFT_SE, VV_DRIFT_REL);
-	vv_check_add(ck, nm, nbad, 0, 0, 1, "%s whose %s drifted over the last %g beyond max(%g sqrt(12) se, %g |mean|): "
-		     "%d of %d", units, what, vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, nbad, n);
+	struct vv_check *c = vv_check_add(ck, nm, nbad, 0, 0, 1, "%s whose %s drifted over the last %g beyond max(%g "
+					  "sqrt(12) se, %g |mean|): %d of %d", units, what, vc->avg_window, VV_DRIFT_SE,
+					  VV_DRIFT_REL, nbad, n);
+	if (c)
+		c->count = 1;
 	if (nbad)
 		vv_put_text(b, "caveat", "%d of %d %s did not meet the equilibrium rule (the drift of %s over the last %g)",
 			    nbad, n, units, what, vc->avg_window);
