@@ -18,7 +18,7 @@ STEPS=${STEPS:-300}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 t_end=$(awk "BEGIN {print $STEPS * 0.001}")
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+. "$(dirname "$0")/bench_lib.sh"
 confs="symplectic:woodbury full_implicit:woodbury full_implicit:woodbury:supernodal symplectic:block_jacobi"
 parts="total neighbour_search fields forces assembly analysis factorisation triangular_solves krylov"
 k=0
@@ -31,11 +31,9 @@ while [ $k -lt "$RUNS" ]; do
     OMP_NUM_THREADS=1 "$B/mpf" verify/droplet_oscillation.ini --out "$T/run" --quiet \
       --set t_end="$t_end" --set snapshot_every=0 --set integrator="$integ" --set preconditioner="$pc" --set factorisation="$fac" || exit 1
     j="$T/run/run.json"
-    sed -n 's/.*"us_per_particle_step": \([0-9.e+-]*\).*/\1/p' "$j" >> "$T/$conf.us"
-    sed -n 's/.*"mean_iterations": \([0-9.e+-]*\).*/\1/p' "$j" >> "$T/$conf.it"
-    for p in $parts; do
-      sed -n "s/.*\"ms_per_step\".*\"$p\": \([0-9.e+-]*\).*/\1/p" "$j" >> "$T/$conf.$p"
-    done
+    field "$j" us_per_particle_step >> "$T/$conf.us"
+    field "$j" mean_iterations >> "$T/$conf.it"
+    for p in $parts; do field "$j" "$p" ms_per_step >> "$T/$conf.$p"; done
   done
   k=$((k + 1))
 done

@@ -25,8 +25,7 @@ RUNS_MAX_N=${RUNS_MAX_N:-30000}
 SOLVERS=${SOLVERS:-simplicial supernodal amg}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-field() { sed -n "s/.*\"$2\": \([0-9.e+-]*\).*/\1/p" "$1" | head -1; }
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+. "$(dirname "$0")/bench_lib.sh"
 t_end=$(awk "BEGIN {print $STEPS * 0.001}")
 printf "%8s %-13s %10s %7s %7s %7s   (median of %s, %s steps)\n" N solver us/p-step iters inner solve "$RUNS" "$STEPS"
 [ -n "$DATA" ] && echo "# N us_simplicial us_supernodal us_amg iters_simplicial iters_supernodal iters_amg inner_amg share_simplicial share_supernodal share_amg ($(date -u +%Y-%m-%d), $STEPS steps, medians of $RUNS up to $RUNS_MAX_N)" > "$DATA"
