@@ -110,6 +110,15 @@ one=$(sh verify/progress.sh start "$tmp/two.mk" "$tmp/pst" verify-a 2>&1)
 all=$(sh verify/progress.sh start "$tmp/two.mk" "$tmp/pst" verify 2>&1)
 [ "$one" = "verify: 1 solver runs to do, 100 particle-steps" ] && [ "$all" = "verify: 2 solver runs to do, 400 particle-steps" ] \
 	&& ok "progress: make verify-<case> counts that case's runs only" || no "progress counts: '$one' / '$all'"
+# the total and the runs' costs are rounded apart (a full make -j2 verify ended "about -1 s
+# left"): runs that sum past the total end at 0 s left and 100%, not below or above
+printf 'start %d 2 1e+06\n' "$(( $(date +%s) - 100 ))" > "$tmp/pst6"
+sh verify/progress.sh done "$tmp/pst6" 510000 a > /dev/null
+six=$(sh verify/progress.sh done "$tmp/pst6" 510000 b)
+case "$six" in
+"verify: 2 of 2 runs done, 100% of the particle-steps, "*" s spent, about 0 s left (b)") ok "progress: the last run leaves 0 s, not a negative time" ;;
+*) no "progress after the last run: '$six'" ;;
+esac
 last=$(tail -n 1 "$d/series.csv" 2> /dev/null | cut -d, -f1)
 [ "$last" = "0.005" ] && ok "the redone series.csv ends at t_end (t = $last)" || no "series.csv ends at t = '$last'"
 [ -s "$d/final.vtk" ] && ok "final.vtk is written" || no "no final.vtk"

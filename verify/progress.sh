@@ -47,6 +47,9 @@ done)
     END {
       spent = now - t0
       left = done > 0 ? spent * (total - done) / done : 0
+      # the total was written with 6 digits: past the last run, done may exceed it
+      if (left < 0 || k >= n) left = 0
+      if (done > total) done = total
       printf "verify: %d of %d runs done, %.0f%% of the particle-steps, %d s spent, about %d s left (%s)\n",
              k, n, (total > 0 ? 100 * done / total : 100), spent, left, name }' "$state"
   ;;
