@@ -47,7 +47,8 @@ done)
     END {
       spent = now - t0
       left = done > 0 ? spent * (total - done) / done : 0
-      # the total was written with 6 digits: past the last run, done may exceed it
+      # a guard: the total (summed from the plan's comments) and the runs' costs must agree;
+      # until 2026-12-18 the plan rounded the comments to 3 digits, so the runs summed past it
       if (left < 0 || k >= n) left = 0
       if (done > total) done = total
       printf "verify: %d of %d runs done, %.0f%% of the particle-steps, %d s spent, about %d s left (%s)\n",

@@ -444,7 +444,7 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 		const char *mpf = strstr(p[i].cmd, "$(B)/mpf");
 		/* vv-progress (order-only, Makefile) notes the pending runs first; each run
 		   then prints a progress line (verify/progress.sh) */
-		fprintf(f, "\n# %.3g particle-steps\n%s: %s $(B)/mpf | vv-progress\n\t@rm -rf %s\n"
+		fprintf(f, "\n# %.6g particle-steps\n%s: %s $(B)/mpf | vv-progress\n\t@rm -rf %s\n"
 			"\t%.*s$(RUN) %s || [ $$? -eq 3 ]\n\t@sh verify/progress.sh done $(VV_PROGRESS) %.6g %.*s\n",
 			p[i].cost, p[i].target, p[i].stamp, dir, (int)(mpf - p[i].cmd), p[i].cmd, mpf, p[i].cost,
 			(int)(strlen(dir) - strlen(root) - 1), dir + strlen(root) + 1);
