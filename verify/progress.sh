@@ -47,8 +47,9 @@ done)
     END {
       spent = now - t0
       left = done > 0 ? spent * (total - done) / done : 0
-      # a guard: the total (summed from the plan's comments) and the runs' costs must agree;
-      # until 2026-12-18 the plan rounded the comments to 3 digits, so the runs summed past it
+      # a guard: the total (summed from the cost comments of the plan) and the costs of the
+      # runs must agree; until 2026-12-18 the plan rounded the comments to 3 digits, so the
+      # runs summed past it (no apostrophes here: this program is in single quotes)
       if (left < 0 || k >= n) left = 0
       if (done > total) done = total
       printf "verify: %d of %d runs done, %.0f%% of the particle-steps, %d s spent, about %d s left (%s)\n",
