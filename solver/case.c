@@ -24,7 +24,7 @@ static const char *const solvers[] = { "cr", "cg", NULL };
 static const char *const preconds[] = { "woodbury", "block_jacobi", "none", "woodbury_amg", "auto", NULL };
 static const char *const factors[] = { "simplicial", "supernodal", "auto", NULL };
 static const char *const hessians[] = { "analytic", "fd", NULL };
-static const char *const watches[] = { "none", "p_mech", "stress", NULL };
+static const char *const watches[] = { "none", "p_mech", "stress", "level", NULL };
 
 #define POS 1   /* lower bound is strict: value > lo */
 #define OFF(f) offsetof(struct case_params, f)
@@ -121,10 +121,16 @@ static const struct key keys[] = {
 	{ "snapshot_every", K_DOUBLE, OFF(snapshot_every), 1, 0, 1e9, 0, NULL, 0, "interval of VTK snapshots [s]; 0: initial and final only" },
 	{ "end_watch", K_ENUM, OFF(end_watch), 1, 0, 0, 0, watches, 0,
 	  "adaptive end of a static run: none (run to t_end) | p_mech (interior mechanical pressure) | "
-	  "stress (int p_yy - p_xx dA, a film's surface stress): the run ends once the equilibrium rule "
+	  "stress (int p_yy - p_xx dA, a film's surface stress) | level (the fluid level of one column "
+	  "of end_columns minus the other's, a capillary rise's h1 - h2): the run ends once the equilibrium rule "
 	  "(solver/equilibrium.h) has held over end_window after first holding; t_end is then the longest run" },
 	{ "end_window", K_DOUBLE, OFF(end_window), 1, 0, 1e9, 0, NULL, 0,
 	  "the averaging window of end_watch [s]; windows start at or after settle_until" },
+	{ "end_columns", K_VEC, OFF(end_columns), 4, -1e6, 1e6, 0, NULL, 0,
+	  "a0 a1 b0 b1: end_watch = level's columns x in [a0, a1) and [b0, b1); the level of a column "
+	  "is the area of its fluid above end_level_above over its width" },
+	{ "end_level_above", K_DOUBLE, OFF(end_level_above), 1, -1e6, 1e6, 0, NULL, 0,
+	  "end_watch = level: the height the levels are measured from (below both columns' free surfaces) [m]" },
 	{ "surface_threshold", K_DOUBLE, OFF(surface_threshold), 1, 0, 1, POS, NULL, 0,
 	  "a fluid particle with rho_s < threshold rho0 is a free-surface particle" },
 };
@@ -571,6 +577,10 @@ int case_finish(struct case_params *c, const char *name, struct mpf_error *err)
 		return mpf_fail(err, MPF_EINPUT, "%s: key 'end_window': with end_watch = %s it needs 2 output_every <= "
 				"end_window and settle_until + 2 end_window <= t_end (here %g, %g, %g)", name,
 				watches[c->end_watch], c->end_window, c->settle_until, c->t_end);
+	if (c->end_watch == 3 && !(given(c, "end_columns") && given(c, "end_level_above") &&
+				    c->end_columns[1] > c->end_columns[0] && c->end_columns[3] > c->end_columns[2]))
+		return mpf_fail(err, MPF_EINPUT, "%s: key 'end_columns': end_watch = level needs end_columns = a0 a1 b0 b1 "
+				"(a1 > a0, b1 > b0) and end_level_above", name);
 	return MPF_OK;
 }
 

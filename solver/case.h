@@ -65,8 +65,10 @@ struct case_params {
 	long seed;
 	/* run and output */
 	double t_end, output_every, snapshot_every, surface_threshold;
-	int end_watch;           /* adaptive end (solver/equilibrium.h): 0 none, 1 p_mech, 2 stress */
+	int end_watch;           /* adaptive end (solver/equilibrium.h): 0 none, 1 p_mech, 2 stress, 3 level */
 	double end_window;       /* its averaging window [s] */
+	double end_columns[4];   /* level: the columns [a0, a1) and [b0, b1) in x */
+	double end_level_above;  /* level: the height levels are measured from [m] */
 	/* the [choice] full-implicit Newton settings */
 	int newton_max, hessian;
 	double skin;             /* Verlet skin of the neighbour list, units of l0 */

@@ -155,3 +155,18 @@ void sim_diagnose(struct sim *s, struct diag *d)
 	d->piyy = m * kyy + vir[1];
 	d->pixy = m * kxy + vir[2];
 }
+
+double sim_level_difference(const struct sim *s, const double col[4], double y0)
+{
+	const struct particles *P = &s->P;
+	long na = 0, nb = 0;
+	for (size_t i = 0; i < P->nf; i++) {
+		if (P->y[i] < y0)
+			continue;
+		double x = P->x[i];
+		na += x >= col[0] && x < col[1];
+		nb += x >= col[2] && x < col[3];
+	}
+	double cell = s->c.l0 * s->c.l0;
+	return cell * ((double)na / (col[1] - col[0]) - (double)nb / (col[3] - col[2]));
+}

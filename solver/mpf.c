@@ -311,7 +311,10 @@ int main(int argc, char **argv)
 			iters_at_row = s.iters_total;
 			output_series_row(series, &d);
 			if (watch) {
-				int e = eq_end_push(&ee, d.t, watch == 1 ? d.pm_int : d.piyy - d.pixx);
+				double y = watch == 1 ? d.pm_int
+					 : watch == 2 ? d.piyy - d.pixx
+						      : sim_level_difference(&s, c.end_columns, c.end_level_above);
+				int e = eq_end_push(&ee, d.t, y);
 				if (e < 0)
 					st = mpf_fail(&err, MPF_ENOMEM, "out of memory (end_watch)");
 				ended = e > 0;

@@ -188,6 +188,11 @@ void sim_flags(struct sim *s);   /* surface / interior flags */
    returns the surface energy and fills the pair virial v (xx, yy, xy). */
 double sim_fields(struct sim *s, double v[3]);
 void sim_diagnose(struct sim *s, struct diag *d);
+/* The fluid level of the column x in [a0, a1) minus that of [b0, b1) (col = a0 a1 b0
+   b1): each column's fluid area above y0 (l0^2 per particle, its lattice cell) over the
+   column's width. Where both columns are full at y0 the difference does not depend on
+   y0; for a capillary rise it is h1 - h2 up to the menisci's shapes. */
+double sim_level_difference(const struct sim *s, const double col[4], double y0);
 /* The pair virial part of int p_ab dA: xx, yy, xy; and, if pm != NULL, each particle's
    mechanical pressure (half of each of its pair terms, trace / d, plus m |u|^2 / d, over V). */
 void sim_virial(const struct sim *s, double v[3], double *pm);

@@ -35,6 +35,12 @@ static void test_bad_files(void **state)
 	expect_error("[solver]\ndt = 1\n", (const char *[]){ "bad.ini:2:", "section", NULL });
 	expect_error(TABLE1 "t_end = 1\n", (const char *[]){ "no fluid", NULL });
 	expect_error("dt = 0.001\n", (const char *[]){ "missing required key", NULL });
+	/* the level watch needs its columns, each of positive width */
+	expect_error(TABLE1 "fluid_disk = 0 0 0.1\nt_end = 3\nend_watch = level\nend_window = 1\n",
+		     (const char *[]){ "'end_columns'", "end_level_above", NULL });
+	expect_error(TABLE1 "fluid_disk = 0 0 0.1\nt_end = 3\nend_watch = level\nend_window = 1\n"
+			    "end_columns = 0 0.1 0.3 0.2\nend_level_above = 0\n",
+		     (const char *[]){ "'end_columns'", "b1 > b0", NULL });
 	/* a text value that does not fit is refused, not cut (a cut one may end in a blank,
 	   and case_write's text then parses to another case: make fuzz) */
 	char longname[200];

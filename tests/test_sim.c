@@ -228,6 +228,34 @@ static void test_full_hessian(void **state)
 	}
 }
 
+/* The level watch of a capillary rise (sim_level_difference): a pool at rest on
+   [0, 0.40) x [0, 0.20), a narrow column of 10 sites and a wide one of 30. Above y0 =
+   0.05 both are full to 0.20: levels 0.15 and 0.15. Ten particles taken from the
+   wide column's bottom row (below y0) and put above the narrow one raise its level by
+   10 l0^2 / 0.1 = l0 and leave the wide one's; moving y0 by a row changes both
+   levels alike, and not their difference. */
+static void test_level_difference(void **state)
+{
+	(void)state;
+	struct sim s;
+	sim_from_text(&s, TABLE1 "fluid_rect = 0 0 0.40 0.20\nt_end = 1\n");
+	const double col[4] = { -0.005, 0.095, 0.095, 0.395 };
+	assert_true(fabs(sim_level_difference(&s, col, 0.05)) < 1e-12);
+	int moved = 0;
+	for (size_t i = 0; i < s.P.nf; i++)
+		if (s.P.x[i] > 0.095 && s.P.x[i] < 0.195 && s.P.y[i] < 0.005) {
+			s.P.x[i] -= 0.10;
+			s.P.y[i] = 0.25;
+			moved++;
+		}
+	assert_int_equal(moved, 10);
+	double d = sim_level_difference(&s, col, 0.05);
+	assert_true(fabs(d - 0.01) < 1e-12);
+	assert_true(fabs(sim_level_difference(&s, col, 0.055) - d) < 1e-12);
+	assert_true(fabs(sim_level_difference(&s, col, 0.045) - d) < 1e-12);
+	sim_free(&s);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -237,6 +265,7 @@ int main(void)
 		cmocka_unit_test(test_full_implicit),
 		cmocka_unit_test(test_timing_partition),
 		cmocka_unit_test(test_full_hessian),
+		cmocka_unit_test(test_level_difference),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -347,7 +347,7 @@ static void test_menisci_rate(void **state)
 		double t = 0.05 * k, h2 = 0.45 - 0.004 * t;
 		write_menisci_snap(dir, k, t, h2 + 0.4 + 0.02 * t, h2);
 	}
-	struct vv_run run = { .ok = 1, .found = 1 };
+	struct vv_run run = { .ok = 1, .found = 1, .t = 6 };
 	snprintf(run.dir, sizeof run.dir, "%s", dir);
 	snprintf(run.variant, sizeof run.variant, "s1");
 	struct vv_bench b = { .run_sigma = calloc(1, sizeof(double)) };
@@ -380,6 +380,19 @@ static void test_menisci_rate(void **state)
 	assert_int_equal(rows, 120);
 	vv_bench_free(&b);
 	free(ck.c);
+	/* a run that ended at t = 4 (an adaptive end): the window is [3, 4], where it
+	   ended, and the rate is over [2, 4] */
+	run.t = 4;
+	run.settled_end = 1;
+	struct vv_bench b4 = { .run_sigma = calloc(1, sizeof(double)) };
+	struct vv_checks ck4 = { 0 };
+	assert_non_null(b4.run_sigma);
+	assert_int_equal(vv_judge_menisci(&vc, &run, 1, data, &b4, &ck4, &err), MPF_OK);
+	h = vv_get(&b4, "h1_minus_h2");
+	assert_non_null(h);
+	assert_true(fabs(h->v - (0.4 + 0.02 * 3.5)) < 1e-6);
+	vv_bench_free(&b4);
+	free(ck4.c);
 }
 
 /* The film judge on two synthetic realisations, one whose stress stays at 0.1 while its

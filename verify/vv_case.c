@@ -365,14 +365,17 @@ static int write_if_changed(const char *path, const char *text, struct mpf_error
 
 struct planned {
 	char target[700], stamp[700], cmd[2600];
-	double cost;               /* particle-steps, to start the longest runs first */
+	double cost;               /* particle-steps expected, for the progress lines */
+	double longest;            /* particle-steps to t_end, to start the longest runs first */
 	int ci;                    /* case index */
 };
 
 static int cost_desc(const void *a, const void *b)
 {
-	double x = ((const struct planned *)a)->cost, y = ((const struct planned *)b)->cost;
-	return (x < y) - (x > y);
+	const struct planned *p = a, *q = b;
+	if (p->longest != q->longest)
+		return (p->longest < q->longest) - (p->longest > q->longest);
+	return (p->cost < q->cost) - (p->cost > q->cost);
 }
 
 /* The resolved parameters of a run (case_write) and its particle count. */
@@ -395,10 +398,12 @@ static int plan_one(const struct vv_case *vc, const struct vv_run *r, const char
 		snprintf(err->msg, sizeof err->msg, "%.200s (run %.60s): %.700s", vc->path, r->variant, m);
 		return st;
 	}
-	/* a run with an adaptive end is costed at its shortest, settle_until + 2 windows:
-	   most runs end there (t_end is the longest) */
+	/* a run with an adaptive end is costed at its shortest, settle_until + 2 windows
+	   (most static runs end there), and started in the order of its longest, t_end: a
+	   run that may take long (the rise) must not be left to the end of make -j */
 	double t_run = c.end_watch ? fmin(c.t_end, c.settle_until + 2 * c.end_window) : c.t_end;
 	p->cost = (double)s.P.nf * (double)lround(t_run / c.dt);
+	p->longest = (double)s.P.nf * (double)lround(c.t_end / c.dt);
 	sim_free(&s);
 	int n = snprintf(p->cmd, sizeof p->cmd, "OMP_NUM_THREADS=1 $(B)/mpf %s --out %s --quiet", vc->path, r->dir);
 	for (int k = 0; k < r->nsets; k++)
@@ -459,7 +464,7 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 			cases[c].subset);
 	}
 	qsort(p, np, sizeof *p, cost_desc);
-	fprintf(f, "\n# All runs, the longest first (particle-steps), so that make -j packs them well.\nVV_RUNS :=");
+	fprintf(f, "\n# All runs, the longest first (particle-steps to t_end), so that make -j packs them well.\nVV_RUNS :=");
 	for (int i = 0; i < np; i++)
 		fprintf(f, " \\\n  %s", p[i].target);
 	fprintf(f, "\n");

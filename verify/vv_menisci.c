@@ -94,7 +94,9 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			if (!type || !surf)
 				st = mpf_fail(err, MPF_EIO, "%s: no 'type' or 'surface' field", paths[k]);
 			else {
-				int inwin = s.t >= vc->t_end - vc->avg_window - 1e-9 && m < 1024;
+				/* the averaging window ends where the run did: at t_end, or where its
+				   adaptive end found it settled */
+				int inwin = s.t >= r->t - vc->avg_window - 1e-9 && s.t <= r->t + 1e-9 && m < 1024;
 				if (inwin && k + 1 == np && K == 0 &&
 				    !(pts = vv_data_open(datadir, vc->data_name, "_surface.csv", err)))
 					st = err->code;
@@ -113,7 +115,7 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 				double sig = ok ? rho * g * h / (1.0 / m1.fc.r - 1.0 / m2.fc.r) : NAN;
 				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t, h, m1.centre - m2.centre,
 					ok ? m1.fc.r : NAN, ok ? m2.fc.r : NAN, sig);
-				if (ok && s.t >= 0.5 * vc->t_end - 1e-9 && nr < 1024) {
+				if (ok && s.t >= 0.5 * r->t - 1e-9 && s.t <= r->t + 1e-9 && nr < 1024) {
 					tr[nr] = s.t;
 					hr[nr++] = h;
 				}
@@ -149,9 +151,11 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			r1[K] = vv_mean(a1, (int)m, NULL);
 			r2[K] = vv_mean(a2, (int)m, NULL);
 			dhc[K] = vv_mean(hc, (int)m, NULL);
-			/* the equilibrium rule on h1 - h2: is it still rising? */
+			/* the equilibrium rule on h1 - h2 itself: is it still rising? With an
+			   adaptive end the run must also have ended settled (its watch held over
+			   the same window) */
 			drift[K] = ah.drift;
-			still[K] = ah.settled;
+			still[K] = ah.settled && (!vc->c.end_watch || r->settled_end);
 		} else if (!st) {
 			b->sigma_k[K] = errk[K] = dh[K] = dhe[K] = r1[K] = r2[K] = dhc[K] = drift[K] = NAN;
 			still[K] = 0;
