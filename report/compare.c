@@ -240,6 +240,31 @@ static void consistency(FILE *f, const struct ctx *c)
 	else
 		fputs("results.json gives no energy-route test.", f);
 	macro_end(f);
+	/* the energy routes against the potential's own surface energy */
+	struct json_object *t = jpath(c->res, "gate.theory"), *th = jkey(c->res, "theory");
+	int tpass = jbool(jkey(t, "pass")), tmeas = jbool(jkey(t, "measured")), tenf = jbool(jkey(t, "enforced"));
+	macro_text(f, "TheoryState", tmeas == 1 ? state(tpass) : "none");
+	macro_text(f, "TheoryVerdict", tmeas != 1 ? "NOT MEASURED" : tpass == 1 ? "PASS" : "FAIL");
+	macro_text(f, "TheoryEnforced", tenf == 1 ? "enforced" : tenf == 0 ? "not enforced" : "enforcement not stated");
+	macro_begin(f, "TheoryNote");
+	double te = jnum(jkey(th, "energy")), ts = jnum(jkey(th, "stress"));
+	if (isfinite(te)) {
+		fputs("its reconstructed flat face ", f);
+		tex_num(f, te, 5);
+		fputs(" $\\pm$ ", f);
+		tex_num(f, jnum(jkey(th, "energy_se")), 2);
+		fputs(" (surface energy; surface stress ", f);
+		tex_num(f, ts, 4);
+		fputs(" $\\pm$ ", f);
+		tex_num(f, jnum(jkey(th, "stress_se")), 2);
+		fprintf(f, ", %.0f starts). ", jnum(jkey(th, "starts")));
+	}
+	const char *tn = jstr(jkey(t, "note"));
+	if (tn && *tn)
+		tex_text(f, tn);
+	else if (!isfinite(te))
+		fputs("results.json gives no theory reference.", f);
+	macro_end(f);
 }
 
 /* " & " and a number: a cell of a table row */

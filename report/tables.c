@@ -8,8 +8,10 @@
 #include "values.h"
 
 /* One row of page one's sigma table: sigma +- its standard error, the spread and the
-   number of realisations, the scatter against the within-run errors, the paper's value
-   and the band ("--" where the paper has no value: the film). */
+   number of realisations, the scatter against the within-run errors, the theory (the
+   reconstructed face's surface stress, which every stress route measures, and sigma's
+   ratio to it), the paper's value and the band ("--" where the paper has no value: the
+   film). */
 void sigma_row(FILE *f, const struct ctx *c, int b)
 {
 	fprintf(f, "%s & ", BENCH_TITLE[b]);
@@ -24,6 +26,13 @@ void sigma_row(FILE *f, const struct ctx *c, int b)
 		fprintf(f, " (%d)", c->nreal[b]);
 	fputs(" & ", f);
 	tex_num(f, c->scatter[b], 2);
+	fputs(" & ", f);
+	if (isfinite(c->theory_stress)) {
+		tex_num(f, c->theory_stress, 3);
+		if (isfinite(c->sigma[b]) && c->theory_stress > 0)
+			fprintf(f, " ($\\times$%.2f)", c->sigma[b] / c->theory_stress);
+	} else
+		fputs("--", f);
 	fputs(" & ", f);
 	double s = c->sigma[b];
 	if (!isfinite(c->paper[b]))

@@ -308,6 +308,8 @@ void write_values(struct ctx *c)
 		}
 		inband &= isfinite(c->sigma[b]) && c->sigma[b] >= BAND_LO && c->sigma[b] <= BAND_HI;
 	}
+	c->theory_stress = jnum(jpath(c->res, "theory.stress"));
+	c->theory_stress_se = jnum(jpath(c->res, "theory.stress_se"));
 	macro_begin(f, "SigmaRows");
 	for (int b = 0; b < NBENCH; b++)
 		sigma_row(f, c, b);

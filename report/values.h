@@ -38,6 +38,7 @@ struct ctx {
 	double sigma[NBENCH], sigma_err[NBENCH], sigma_spread[NBENCH], paper[NBENCH];
 	int nreal[NBENCH];                         /* realisations behind each sigma */
 	double scatter[NBENCH];                    /* sqrt(scatter_chi2 / scatter_dof) */
+	double theory_stress, theory_stress_se;    /* results.json theory: the face's surface stress */
 	char fit_source[128], circle_source[128];  /* where the fitted curves came from */
 };
 

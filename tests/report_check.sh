@@ -198,9 +198,12 @@ results4() {
   "gate": {"regression": {"pass": true, "enforced": true, "failures": []},
            "consistency": {"pass": $1, "enforced": true, "ratio": $3, "limit": 1.25,
              "benchmarks": "droplet_oscillation capillary_pressure capillary_rise film", "failures": $fail},
+           "theory": {"pass": true, "enforced": true, "measured": true, "benchmarks": "film",
+             "note": "film 0.06514 +- 0.00018: -0.00039 against 0.0014 (k = 6.55, nu = 4.05)"},
            "reproduction": {"pass": false, "enforced": false, "verdict": "NOT REPRODUCED", "band": [0.033, 0.048],
              "max_over_min_limit": 1.25, "benchmarks": "droplet_oscillation capillary_pressure capillary_rise",
              "reasons": ["droplet_oscillation sigma 0.1138 outside [0.033, 0.048]"]}},
+  "theory": {"energy": 0.06553, "energy_se": 0.00012, "stress": 0.0750, "stress_se": 0.0047, "starts": 6},
   "runs": {"droplet_oscillation/s1": {"wall_s": 1.5, "particles": 81, "steps": 500, "status": "ok"}},
   "provenance": {"commit": "def5678", "compiler": "gcc 12.2.0", "date": "2026-01-02T00:00:00Z", "cores": 2}
 }
@@ -340,10 +343,13 @@ check "page one gives the four sigmas with their standard errors" has "$p" \
 check "the sigma column says standard error (realisations and time correlation)" has "$p" \
 	"standard error (realisations" "and time correlation)"
 check "page one no longer calls it a fit error" lacks "$p" "fit error"
-check "the film has no paper value (--)" has "$p" "Flat film (surface stress) 0.105 ± 0.0021 0.0036 (3) 1.2 – –"
-check "oscillation: the period and the period the paper's sigma implies" has "$p" \
-	"period 1.252 ± 0.0041 s" "= 2.01 s" "does not match"
+check "the film has no paper value (--); theory: the face's stress and the ratio" has "$p" \
+	"Flat film (surface stress) 0.105 ± 0.0021 0.0036 (3) 1.2 0.075 (×1.40) – –"
+check "page one gives the theory verdict with the face's energy and the route's test" has "$p" \
+	"against theory: PASS" "0.06553 ± 0.00012" "film 0.06514 +- 0.00018: -0.00039 against 0.0014"
 f2=$(front "$C")
+check "oscillation: the period and the period the paper's sigma implies" has "$f2" \
+	"period 1.252 ± 0.0041 s" "= 2.01 s" "does not match"
 check "capillary pressure: mechanical of record, Eq. (6) beside it, why Eq. (6) reads high" has "$f2" \
 	"measure of record, gives σ = 0.097 ± 0.004 N/m with intercept 0.012 ± 0.01" \
 	"gives σ = 0.173 ± 0.006 N/m with intercept 0.214 ± 0.02" "Eq. (6) reads 1.78 times" "omits the tension"

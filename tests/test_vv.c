@@ -595,6 +595,48 @@ static void test_gate(void **state)
 	assert_false(r.energy_pass);
 	((struct vv_item *)vv_get(&b[1], "sigma_energy"))->v = 0.0652;
 
+	/* the theory reference: each listed energy route against it, two-sample; a route
+	   0.0650 +- 0.0002 (inf dof) against 0.0653 +- 0.0001 (5 dof): Welch nu =
+	   (4e-8 + 1e-8)^2 / (1e-16 / 5) = 125, k(125) = 3.1, tol = 3.1 sqrt(5e-8) = 0.0007:
+	   pass; at 0.0640, 0.0013 apart: fail. Stress routes: sigma / stress. Not listed in
+	   the subset: not measured, and passing */
+	struct vv_table *gt = calloc(1, sizeof *gt);
+	assert_non_null(gt);
+	assert_int_equal(vv_table_load(gt, tmp_write("gatet.ini", "[regression]\nalpha = 0.0027\n[theory]\n"
+						       "enforced = yes\nsubsets = full ci\nbenchmarks = a\nstarts = 6\n"
+						       "[reproduction]\nbenchmarks = a b\n"), &err), MPF_OK);
+	struct vv_theory th = { .computed = 1, .starts = 6, .energy = 0.0653, .energy_se = 0.0001, .energy_nu = 5,
+				.stress = 0.08, .stress_se = 0.004 };
+	vv_gate_theory(gt, "ci", b, 2, &th, &r);
+	assert_true(r.theory_measured && r.theory_enforced && r.theory_pass);
+	assert_int_equal(r.ntheory, 1);
+	assert_true(fabs(r.theory_lines[0].nu - 125) < 1e-6);
+	assert_true(fabs(r.theory_lines[0].diff + 0.0003) < 1e-12);
+	assert_true(r.theory_lines[0].tol > 0.00068 && r.theory_lines[0].tol < 0.00072);
+	assert_int_equal(r.nstress, 2);
+	assert_true(fabs(r.stress_lines[1].ratio - 0.051 / 0.08) < 1e-12);
+	((struct vv_item *)vv_get(&b[0], "sigma_energy"))->v = 0.0640;
+	vv_gate_theory(gt, "ci", b, 2, &th, &r);
+	assert_false(r.theory_pass);
+	assert_non_null(strstr(r.theory_note, "a 0.06400"));
+	/* no reference computed: fails where measured, says why */
+	th.computed = 0;
+	vv_gate_theory(gt, "full", b, 2, &th, &r);
+	assert_false(r.theory_pass);
+	assert_non_null(strstr(r.theory_note, "not computed"));
+	/* a benchmark without an energy route fails by name */
+	th.computed = 1;
+	assert_int_equal(vv_table_load(gt, tmp_write("gatet.ini", "[regression]\nalpha = 0.0027\n[theory]\n"
+						       "enforced = yes\nsubsets = full\nbenchmarks = c\nstarts = 6\n"
+						       "[reproduction]\nbenchmarks = a b\n"), &err), MPF_OK);
+	vv_gate_theory(gt, "full", b, 2, &th, &r);
+	assert_false(r.theory_pass);
+	assert_non_null(strstr(r.theory_note, "c: not judged"));
+	vv_gate_theory(gt, "ci", b, 2, &th, &r);
+	assert_true(!r.theory_measured && r.theory_pass);
+	((struct vv_item *)vv_get(&b[0], "sigma_energy"))->v = 0.0650;
+	free(gt);
+
 	/* the record rule: "value se dof role"; a line gates when k(2 nu) sqrt(2) se is at
 	   most max_rel of the value. a: 3 sqrt(2) 0.0002 = 0.00085 < 5% of 0.040: gate.
 	   b: k(4) sqrt(2) 0.002 = 0.019 > 5% of 0.051: report. */

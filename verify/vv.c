@@ -110,8 +110,8 @@ static void write_bench(struct json_object *o, const struct vv_bench *b, const s
 
 static int write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS],
 			 const int *nruns, const struct vv_bench *b, const struct vv_checks *ck,
-			 const struct vv_gate *g, const struct vv_table *paper, const struct vv_table *gate,
-			 struct mpf_error *err)
+			 const struct vv_gate *g, const struct vv_theory *th, const struct vv_table *paper,
+			 const struct vv_table *gate, struct mpf_error *err)
 {
 	struct json_object *top = json_object_new_object(), *o, *x;
 	data_json_add_str(top, "subset", vc[0].subset);
@@ -191,6 +191,46 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 	data_json_add_num(o, "dof", g->energy_nu);
 	data_json_add_num(o, "k", g->energy_k);
 	data_json_add_str(o, "note", g->energy_note);
+	/* the theory reference and the energy routes held to it */
+	if (th->computed) {
+		o = data_json_add_object(top, "theory");
+		data_json_add_str(o, "source", th->source);
+		data_json_add_str(o, "formula", th->formula);
+		data_json_add_num(o, "energy", th->energy);
+		data_json_add_num(o, "energy_sd", th->energy_sd);
+		data_json_add_num(o, "energy_se", th->energy_se);
+		data_json_add_num(o, "energy_dof", th->energy_nu);
+		data_json_add_num(o, "stress", th->stress);
+		data_json_add_num(o, "stress_sd", th->stress_sd);
+		data_json_add_num(o, "stress_se", th->stress_se);
+		data_json_add_num(o, "starts", th->starts);
+		data_json_add_num(o, "frozen_10_energy", th->frozen_energy);
+		data_json_add_num(o, "frozen_10_stress", th->frozen_stress);
+		data_json_add_num(o, "continuum", th->continuum);
+	}
+	o = data_json_add_object(gj, "theory");
+	data_json_add_bool(o, "pass", g->theory_pass);
+	data_json_add_bool(o, "enforced", g->theory_enforced);
+	data_json_add_bool(o, "measured", g->theory_measured);
+	data_json_add_str(o, "benchmarks", vv_table_get(gate, "theory", "benchmarks"));
+	data_json_add_str(o, "note", g->theory_note);
+	x = data_json_add_array(o, "energy_routes");
+	for (int i = 0; i < g->ntheory; i++) {
+		const struct vv_theory_line *l = &g->theory_lines[i];
+		struct json_object *y = json_object_new_object();
+		data_json_add_str(y, "name", l->name);
+		data_json_add_bool(y, "pass", l->pass);
+		data_json_add_num(y, "value", l->value);
+		data_json_add_num(y, "error", l->se);
+		data_json_add_num(y, "difference", l->diff);
+		data_json_add_num(y, "tolerance", l->tol);
+		data_json_add_num(y, "dof", l->nu);
+		data_json_add_num(y, "k", l->k);
+		data_json_add(x, NULL, y);
+	}
+	x = data_json_add_object(o, "stress_ratios");
+	for (int i = 0; i < g->nstress; i++)
+		data_json_add_num(x, g->stress_lines[i].name, g->stress_lines[i].ratio);
 	o = data_json_add_object(gj, "reproduction");
 	data_json_add_bool(o, "pass", g->reproduction_pass);
 	data_json_add_bool(o, "enforced", g->reproduction_enforced);
@@ -229,7 +269,7 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 
 static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
 			  const struct vv_bench *b, const struct vv_checks *ck, const struct vv_gate *g,
-			  const struct vv_table *paper)
+			  const struct vv_theory *th, const struct vv_table *paper)
 {
 	printf("vv judge: subset %s:", vc[0].subset);
 	for (int c = 0; c < nc; c++) {
@@ -286,6 +326,16 @@ static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs
 	if (g->energy_measured)
 		printf("\ngate: energy route of %s and %s (%s) %s: %s", g->energy_names[0], g->energy_names[1],
 		       g->energy_enforced ? "enforced" : "not enforced", g->energy_pass ? "PASS" : "FAIL", g->energy_note);
+	if (g->theory_measured) {
+		printf("\ngate: energy routes against the theory reference (%s) %s: %s",
+		       g->theory_enforced ? "enforced" : "not enforced", g->theory_pass ? "PASS" : "FAIL", g->theory_note);
+		if (th->computed) {
+			printf("\n  theory: energy %.5f +- %.5f, stress %.4f +- %.4f (%d starts); sigma / stress:",
+			       th->energy, th->energy_se, th->stress, th->stress_se, th->starts);
+			for (int i = 0; i < g->nstress; i++)
+				printf(" %s %.3f", g->stress_lines[i].name, g->stress_lines[i].ratio);
+		}
+	}
 	printf("\ngate: reproduction (%s) %s", g->reproduction_enforced ? "enforced" : "not enforced", g->verdict);
 	for (int i = 0; i < g->nreason; i++)
 		printf("%s%s", i ? "; " : ": ", g->reasons[i]);
@@ -510,11 +560,26 @@ int main(int argc, char **argv)
 	struct vv_gate g;
 	if (vv_gate_apply(gate, paper, subset, b, nc, &ck, &g, &err))
 		goto fail;
-	if (write_results(out, vc, nc, runs, nruns, b, &ck, &g, paper, gate, &err)) {
+	/* the theory reference, from the first of [theory]'s benchmarks in this run */
+	struct vv_theory th = { 0 };
+	if (vv_word_in(vv_table_get(gate, "theory", "subsets"), subset)) {
+		const char *tl = vv_table_get(gate, "theory", "benchmarks");
+		double ns = vv_table_num(gate, "theory", "starts");
+		for (int c = 0; c < nc && !th.computed; c++)
+			if (vv_word_in(tl, vc[c].name)) {
+				struct mpf_error te = { 0 };
+				fprintf(stderr, "vv judge: the theory reference from %s (%g starts, a few seconds each) ...\n",
+					vc[c].path, ns);
+				if (!(ns >= 2 && ns <= 64) || vv_theory_compute(&vc[c], (int)ns, &th, &te))
+					fprintf(stderr, "vv: theory: %s\n", te.msg[0] ? te.msg : "gate.ini [theory] starts must be 2 to 64");
+			}
+	}
+	vv_gate_theory(gate, subset, b, nc, &th, &g);
+	if (write_results(out, vc, nc, runs, nruns, b, &ck, &g, &th, paper, gate, &err)) {
 		fprintf(stderr, "vv: %s\n", err.msg);
 		goto done;
 	}
-	print_summary(vc, nc, runs, nruns, b, &ck, &g, paper);
+	print_summary(vc, nc, runs, nruns, b, &ck, &g, &th, paper);
 	if (record) {
 		FILE *f = fopen(record, "w");
 		if (!f || vv_gate_record(f, gate, subset, b, nc, &ck) || fclose(f)) {
@@ -525,7 +590,8 @@ int main(int argc, char **argv)
 	}
 	rc = (g.regression_enforced && !g.regression_pass) || (g.reproduction_enforced && !g.reproduction_pass) ||
 	     (g.consistency_enforced && g.consistency_measured && !g.consistency_pass) ||
-	     (g.energy_enforced && g.energy_measured && !g.energy_pass);
+	     (g.energy_enforced && g.energy_measured && !g.energy_pass) ||
+	     (g.theory_enforced && g.theory_measured && !g.theory_pass);
 	goto done;
 fail:
 	fprintf(stderr, "vv: %s\n", err.msg);

@@ -271,6 +271,20 @@ struct vv_gate {
 	double energy_a, energy_b, energy_se_a, energy_se_b, energy_diff, energy_tol, energy_nu, energy_k;
 	char energy_names[2][64];
 	char energy_note[256];
+	/* the energy routes against the potential's own surface energy (gate.ini
+	   [theory]): a two-sample test per benchmark; the stress routes reported beside */
+	int theory_pass, theory_enforced, theory_measured, ntheory;
+	struct vv_theory_line {
+		char name[64];
+		double value, se, diff, tol, nu, k;
+		int pass;
+	} theory_lines[4];
+	int nstress;
+	struct vv_stress_line {
+		char name[64];
+		double value, ratio;
+	} stress_lines[8];
+	char theory_note[512];
 	/* consistency: the sigmas of gate.ini's [consistency] benchmarks agree,
 	   max/min <= max_over_min; enforced when gate.ini says so */
 	int consistency_pass, consistency_enforced, nconsist;
@@ -293,6 +307,27 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
    freedom of se_a^2 + se_b^2. */
 double vv_gate_k(double alpha, double nu);
 double vv_gate_welch(double se_a, double nu_a, double se_b, double nu_b);
+/* The potential's own surface energy and stress, computed from a benchmark's case by
+   the formulas alone (solver/theory.h): the reconstructed (10) face, the minimum of
+   E_s + E_P over every particle position from `starts` random starts, its mean and
+   standard error (sd / sqrt(starts), starts - 1 degrees of freedom); beside it the
+   frozen (10) face and the continuum half-plane. */
+struct vv_theory {
+	int computed, starts;
+	double energy, energy_sd, energy_se, energy_nu;
+	double stress, stress_sd, stress_se;
+	double frozen_energy, frozen_stress, continuum;
+	char source[160];              /* the case file it was computed from */
+	char formula[256];
+};
+int vv_theory_compute(const struct vv_case *vc, int starts, struct vv_theory *t, struct mpf_error *err);
+/* gate.ini [theory]: each listed benchmark's energy route (sigma_energy, with its error of
+   record and its redraw degrees of freedom) against t->energy:
+   |difference| <= k sqrt(se^2 + se_theory^2), k at the [regression] level alpha for the
+   Welch degrees of freedom; every benchmark's sigma (a stress route) is reported as a
+   ratio to t->stress. Fills g's theory fields; measured when the subset is listed. */
+void vv_gate_theory(const struct vv_table *gate, const char *subset, const struct vv_bench *b, int nb,
+		    const struct vv_theory *t, struct vv_gate *g);
 /* Expected values as gate.ini lines, tolerances by gate.ini's [regression] rule. */
 int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, const struct vv_bench *b,
 		   int nb, const struct vv_checks *ck);

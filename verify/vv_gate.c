@@ -69,6 +69,7 @@ int vv_table_load(struct vv_table *t, const char *path, struct mpf_error *err)
 						 "consistency.enforced", "consistency.benchmarks", "consistency.max_over_min",
 						 "consistency.subsets", "consistency_energy.enforced",
 						 "consistency_energy.benchmarks", "consistency_energy.subsets",
+						 "theory.enforced", "theory.subsets", "theory.benchmarks", "theory.starts",
 						 "reproduction.enforced", "reproduction.benchmarks",
 						 "expected.full.*", "expected.ci.*", NULL };
 	const char *base = strrchr(path, '/');
@@ -421,6 +422,64 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 	g->reproduction_enforced = pe && strcmp(pe, "yes") == 0;
 	snprintf(g->verdict, sizeof g->verdict, "%s", g->reproduction_pass ? "REPRODUCED" : "NOT REPRODUCED");
 	return MPF_OK;
+}
+
+void vv_gate_theory(const struct vv_table *gate, const char *subset, const struct vv_bench *b, int nb,
+		    const struct vv_theory *t, struct vv_gate *g)
+{
+	const char *list = vv_table_get(gate, "theory", "benchmarks"), *en = vv_table_get(gate, "theory", "enforced");
+	double alpha = vv_table_num(gate, "regression", "alpha");
+	g->theory_enforced = en && strcmp(en, "yes") == 0;
+	g->theory_measured = list && vv_word_in(vv_table_get(gate, "theory", "subsets"), subset);
+	g->theory_pass = 1;
+	g->ntheory = g->nstress = 0;
+	g->theory_note[0] = '\0';
+	if (!g->theory_measured)
+		return;
+	if (!t || !t->computed || !isfinite(t->energy)) {
+		g->theory_pass = 0;
+		snprintf(g->theory_note, sizeof g->theory_note, "the theory reference was not computed");
+		return;
+	}
+	char buf[256];
+	size_t at = 0;
+	snprintf(buf, sizeof buf, "%s", list);
+	for (char *w = strtok(buf, " \t"); w && g->ntheory < 4; w = strtok(NULL, " \t")) {
+		struct vv_theory_line *l = &g->theory_lines[g->ntheory++];
+		memset(l, 0, sizeof *l);
+		snprintf(l->name, sizeof l->name, "%s", w);
+		l->value = l->se = l->diff = l->tol = l->nu = l->k = NAN;
+		const struct vv_bench *x = bench_named(b, nb, w);
+		const struct vv_item *v = x ? vv_get(x, "sigma_energy") : NULL, *e = x ? vv_get(x, "sigma_energy_err") : NULL;
+		if (!v || !e) {
+			g->theory_pass = 0;
+			at += (size_t)snprintf(g->theory_note + at, sizeof g->theory_note - at, "%s%s: %s", at ? "; " : "", w,
+					       x ? "no energy route" : "not judged in this run");
+			continue;
+		}
+		double se, nu;
+		redraw_of(x, "sigma_energy", &se, &nu);
+		l->value = v->v;
+		l->se = e->v;
+		l->diff = l->value - t->energy;
+		l->nu = vv_gate_welch(l->se, nu, t->energy_se, t->energy_nu);
+		l->k = vv_gate_k(alpha, l->nu);
+		l->tol = l->k * sqrt(l->se * l->se + t->energy_se * t->energy_se);
+		l->pass = fabs(l->diff) <= l->tol;
+		g->theory_pass &= l->pass;
+		if (at < sizeof g->theory_note)
+			at += (size_t)snprintf(g->theory_note + at, sizeof g->theory_note - at,
+					       "%s%s %.5f +- %.5f: %+.2g against %.2g (k = %.2f, nu = %.3g)", at ? "; " : "", w,
+					       l->value, l->se, l->diff, l->tol, l->k, l->nu);
+	}
+	/* the stress routes: every benchmark's sigma against the face's surface stress */
+	for (int i = 0; i < nb && g->nstress < 8; i++)
+		if (isfinite(b[i].sigma)) {
+			struct vv_stress_line *s = &g->stress_lines[g->nstress++];
+			snprintf(s->name, sizeof s->name, "%s", b[i].name);
+			s->value = b[i].sigma;
+			s->ratio = b[i].sigma / t->stress;
+		}
 }
 
 /* One recorded estimate: its value, its redraw standard error and degrees of freedom,
