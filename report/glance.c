@@ -98,10 +98,12 @@ static int subset_gate(const struct vv_table *gate, const struct vv_table *paper
 	return st ? -1 : 0;
 }
 
-static void cell(FILE *f, double v, int digits, const char *missing)
+/* a measured value keeps its trailing zeros (0.100, not 0.1: measured to three digits);
+   a quoted one (the paper's) is printed as quoted */
+static void cell(FILE *f, double v, int digits, int measured, const char *missing)
 {
 	if (isfinite(v))
-		fprintf(f, " %.*g N/m |", digits, v);
+		fprintf(f, measured ? " %#.*g N/m |" : " %.*g N/m |", digits, v);
 	else
 		fprintf(f, " %s |", missing);
 }
@@ -171,9 +173,9 @@ int write_glance(FILE *f, const char *gate_path, const char *paper_path)
 				continue;
 			fprintf(f, "| %s |", title(key));
 			for (int s = 0; s < 2; s++)
-				cell(f, v[s], r ? 4 : 3, "not recorded");
+				cell(f, v[s], r ? 4 : 3, 1, "not recorded");
 			/* the paper gives no energy route */
-			cell(f, r ? NAN : vv_table_num(&paper, names[i], "sigma"), 3, "n/a");
+			cell(f, r ? NAN : vv_table_num(&paper, names[i], "sigma"), 3, 0, "n/a");
 			fputc('\n', f);
 		}
 	return ferror(f) ? 1 : 0;
