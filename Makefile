@@ -82,7 +82,12 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 $(B)/tests/%: $(B)/tests/%.o $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS) $(CMOCKA)
 
-test: $(TEST_BIN) $(B)/mpf $(B)/render $(B)/vv
+# What the tests need is built by a sub-make with one job per processor (unless make
+# already runs with -j), then the tests run, also in parallel (tests/run.sh, TEST_JOBS).
+TEST_NEEDS := $(TEST_BIN) $(B)/mpf $(B)/render $(B)/vv
+NPROC := $(shell nproc 2> /dev/null || echo 1)
+test:
+	@$(MAKE) --no-print-directory $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(NPROC)) $(TEST_NEEDS)
 	@sh tests/run.sh $(B) $(TEST_BIN)
 
 # --- sanitizers ---
@@ -152,7 +157,7 @@ report: figures
 readme: $(B)/report-values
 	@sh report/readme.sh $(B) README.md
 # tests/report_check.sh needs the tool
-test: $(B)/report-values
+TEST_NEEDS += $(B)/report-values
 # --- end report ---
 
 # --- study ---
