@@ -87,8 +87,10 @@ $(B)/tests/%: $(B)/tests/%.o $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
 TEST_NEEDS := $(TEST_BIN) $(B)/mpf $(B)/render $(B)/vv
 NPROC := $(shell nproc 2> /dev/null || echo 1)
 test:
-	@$(MAKE) --no-print-directory $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(NPROC)) $(TEST_NEEDS)
+	@$(MAKE) --no-print-directory $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(NPROC)) test-needs
 	@sh tests/run.sh $(B) $(TEST_BIN)
+test-needs: $(TEST_NEEDS)
+	@:
 
 # --- sanitizers ---
 # `make test-sanitize`: make test again in $(B)/san (its own build folder), every
