@@ -159,7 +159,7 @@ report: figures
 readme: $(B)/report-values
 	@sh report/readme.sh $(B) README.md
 # tests/report_check.sh needs the tool
-TEST_NEEDS += $(B)/report-values
+test-needs: $(B)/report-values
 # --- end report ---
 
 # --- study ---
