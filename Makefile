@@ -314,14 +314,14 @@ clean:
 #:   make, make all        build build/mpf, build/vv, build/render: under half a minute from clean
 #:   make deps             install the missing Debian packages (.ci/deps): seconds when none is missing
 #:   make help             this list
-#:   make test             unit tests (cmocka) and the fast shell checks: about 1.5 min
+#:   make test             unit tests (cmocka) and the fast shell checks: about 1 min
 #:   make test-sanitize    make test again built with ASan and UBSan in build/san (in .ci/run,
 #:                         deps, test, test-sanitize and fuzz take about 4 min together)
 #:   make fuzz             libFuzzer on the case parser for FUZZ_TIME seconds (60), after a clang build
 #:   make -j2 gate-ci      the CI subset (16 runs), judged against reference/gate.ini, with
-#:                         out/results.json and out/report.pdf: about 15 min (.ci/run: 18 min)
+#:                         out/results.json and out/report.pdf: about 12 min (.ci/run: 15 min)
 #:   make -j2 verify       the full benchmarks (25 runs), judged, out/results.json, out/report.pdf:
-#:                         about 80 min (estimated from the runs' costs; 74 min before the adaptive end)
+#:                         about 75 min
 #:   make redraws          the gate's power and false alarms: the CI subset with a changed by 5% either
 #:                         way and with four harmless rebuilds (verify/redraws.sh): about 80 min
 #:   make verify-CASE      one benchmark's runs, judged into out/results-CASE.json; CASE is

@@ -108,6 +108,19 @@ static void write_bench(struct json_object *o, const struct vv_bench *b, const s
 	data_json_add_str(j, "summary", b->summary);
 }
 
+/* One of the gate's tests in results.json: its verdict, whether it is enforced and
+   measured in this subset, and gate.ini's benchmarks for it (section sec). */
+static struct json_object *gate_test(struct json_object *gj, const char *name, int pass, int enforced, int measured,
+				     const struct vv_table *gate, const char *sec)
+{
+	struct json_object *o = data_json_add_object(gj, name);
+	data_json_add_bool(o, "pass", pass);
+	data_json_add_bool(o, "enforced", enforced);
+	data_json_add_bool(o, "measured", measured);
+	data_json_add_str(o, "benchmarks", vv_table_get(gate, sec, "benchmarks"));
+	return o;
+}
+
 static int write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS],
 			 const int *nruns, const struct vv_bench *b, const struct vv_checks *ck,
 			 const struct vv_gate *g, const struct vv_theory *th, const struct vv_table *paper,
@@ -166,24 +179,18 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 		data_json_add(x, NULL, y);
 	}
 	/* consistency: max/min of gate.ini's [consistency] sigmas, where the subset measures them */
-	o = data_json_add_object(gj, "consistency");
-	data_json_add_bool(o, "pass", g->consistency_pass);
-	data_json_add_bool(o, "enforced", g->consistency_enforced);
-	data_json_add_bool(o, "measured", g->consistency_measured);
+	o = gate_test(gj, "consistency", g->consistency_pass, g->consistency_enforced, g->consistency_measured, gate,
+		      "consistency");
 	data_json_add_str(o, "subsets", vv_table_get(gate, "consistency", "subsets"));
 	data_json_add_num(o, "ratio", g->consistency_ratio);
 	data_json_add_num(o, "ratio_with_film_stress", g->consistency_ratio_with_film_stress);
 	data_json_add_num(o, "limit", g->consistency_limit);
-	data_json_add_str(o, "benchmarks", vv_table_get(gate, "consistency", "benchmarks"));
 	x = data_json_add_array(o, "failures");
 	for (int i = 0; i < g->nconsist; i++)
 		data_json_add_str(x, NULL, g->consist[i]);
 	/* the energy route of film and drops: one material constant */
-	o = data_json_add_object(gj, "consistency_energy");
-	data_json_add_bool(o, "pass", g->energy_pass);
-	data_json_add_bool(o, "enforced", g->energy_enforced);
-	data_json_add_bool(o, "measured", g->energy_measured);
-	data_json_add_str(o, "benchmarks", vv_table_get(gate, "consistency_energy", "benchmarks"));
+	o = gate_test(gj, "consistency_energy", g->energy_pass, g->energy_enforced, g->energy_measured, gate,
+		      "consistency_energy");
 	data_json_add_nums(o, "values", (double[]){ g->energy_a, g->energy_b }, 2);
 	data_json_add_nums(o, "errors", (double[]){ g->energy_se_a, g->energy_se_b }, 2);
 	data_json_add_num(o, "difference", g->energy_diff);
@@ -208,11 +215,7 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 		data_json_add_num(o, "frozen_10_stress", th->frozen_stress);
 		data_json_add_num(o, "continuum", th->continuum);
 	}
-	o = data_json_add_object(gj, "theory");
-	data_json_add_bool(o, "pass", g->theory_pass);
-	data_json_add_bool(o, "enforced", g->theory_enforced);
-	data_json_add_bool(o, "measured", g->theory_measured);
-	data_json_add_str(o, "benchmarks", vv_table_get(gate, "theory", "benchmarks"));
+	o = gate_test(gj, "theory", g->theory_pass, g->theory_enforced, g->theory_measured, gate, "theory");
 	data_json_add_str(o, "note", g->theory_note);
 	x = data_json_add_array(o, "energy_routes");
 	for (int i = 0; i < g->ntheory; i++) {
