@@ -27,6 +27,7 @@ static const char *const hessians[] = { "analytic", "fd", NULL };
 static const char *const watches[] = { "none", "p_mech", "stress", "level", NULL };
 
 #define POS 1   /* lower bound is strict: value > lo */
+#define MAX_RADIUS_L0 32   /* r_e / l0 and r_es / l0 at most */
 #define OFF(f) offsetof(struct case_params, f)
 
 struct key {
@@ -577,6 +578,13 @@ int case_finish(struct case_params *c, const char *name, struct mpf_error *err)
 		return mpf_fail(err, MPF_EINPUT, "%s: key 'end_window': with end_watch = %s it needs 2 output_every <= "
 				"end_window and settle_until + 2 end_window <= t_end (here %g, %g, %g)", name,
 				watches[c->end_watch], c->end_window, c->settle_until, c->t_end);
+	/* the kernels' radii in spacings: their lattice sums and every particle's neighbour
+	   list grow as (r / l0)^2; Table 1 has 1.5 and 3.2. Far beyond (l0 overridden while
+	   r_e and r_es stay absolute) a run would take hours before its first step. */
+	if (c->l0 > 0 && (c->re / c->l0 > MAX_RADIUS_L0 || c->res / c->l0 > MAX_RADIUS_L0))
+		return mpf_fail(err, MPF_EINPUT, "%s: key 'l0': r_e = %g and r_es = %g are %.3g and %.3g spacings l0 = %g; "
+				"at most %d are allowed (Table 1: 1.5 and 3.2; r_e and r_es do not scale with l0)", name,
+				c->re, c->res, c->re / c->l0, c->res / c->l0, c->l0, MAX_RADIUS_L0);
 	if (c->end_watch == 3 && !(given(c, "end_columns") && given(c, "end_level_above") &&
 				    c->end_columns[1] > c->end_columns[0] && c->end_columns[3] > c->end_columns[2]))
 		return mpf_fail(err, MPF_EINPUT, "%s: key 'end_columns': end_watch = level needs end_columns = a0 a1 b0 b1 "

@@ -2,11 +2,13 @@
 #include "scene.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 #include <stdint.h>
+#include <unistd.h>
 
 static uint64_t splitmix64(uint64_t x)
 {
@@ -49,9 +51,49 @@ static int site_kind(const struct case_params *c, double x, double y, double tol
 	return -1;
 }
 
+/* The memory a run of the case needs, estimated before any particle is made: the
+   particles the shapes hold (their areas over l0^2, overlaps counted twice: it errs
+   high) times 2 KB of per-particle arrays and work plus 160 B per neighbour within
+   max(r_e, r_es) plus the list's skin (at least 0.5 l0, the full-implicit step's). At
+   Table 1's radii that is 8.9 KB a particle; a drop of R = 1 (31,400 particles) measured
+   7.0 KB a particle beyond the R = 0.5 one's. The limit is the machine's physical memory,
+   or MPF_MEMORY_LIMIT bytes. */
+static double scene_memory(const struct case_params *c, double *particles)
+{
+	double area = 0.0;
+	for (int k = 0; k < c->fluid_disk.n; k++)
+		area += M_PI * c->fluid_disk.v[k][2] * c->fluid_disk.v[k][2];
+	const struct case_shapes *rects[2] = { &c->fluid_rect, &c->wall_rect };
+	for (int s = 0; s < 2; s++)
+		for (int k = 0; k < rects[s]->n; k++) {
+			const double *r = rects[s]->v[k];
+			area += fabs((r[2] - r[0]) * (r[3] - r[1]));
+		}
+	double n = area / (c->l0 * c->l0);
+	double rc = fmax(c->re, c->res) / c->l0 + fmax(c->skin, 0.5);
+	*particles = n;
+	return n * (2048.0 + 160.0 * M_PI * rc * rc);
+}
+
+static double memory_limit(void)
+{
+	const char *e = getenv("MPF_MEMORY_LIMIT");
+	char *end;
+	double v = e ? strtod(e, &end) : NAN;
+	if (e && end != e && v > 0)
+		return v;
+	long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+	return pages > 0 && size > 0 ? (double)pages * (double)size : INFINITY;
+}
+
 int scene_build(struct particles *P, const struct case_params *c, struct mpf_error *err)
 {
 	double l0 = c->l0, tol = 1e-6 * l0;
+	double np, need = scene_memory(c, &np), have = memory_limit();
+	if (need > have)
+		return mpf_fail(err, MPF_EINPUT, "scene: about %.3g particles (l0 = %g) need about %.3g GB, more than the "
+				"%.3g GB this machine has (MPF_MEMORY_LIMIT): refused before any is made", np, l0,
+				need / 1e9, have / 1e9);
 	double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
 	for (int k = 0; k < c->fluid_disk.n; k++) {
 		const double *d = c->fluid_disk.v[k];

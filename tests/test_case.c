@@ -35,6 +35,10 @@ static void test_bad_files(void **state)
 	expect_error("[solver]\ndt = 1\n", (const char *[]){ "bad.ini:2:", "section", NULL });
 	expect_error(TABLE1 "t_end = 1\n", (const char *[]){ "no fluid", NULL });
 	expect_error("dt = 0.001\n", (const char *[]){ "missing required key", NULL });
+	/* kernel radii far beyond the spacing (l0 overridden, r_e and r_es absolute) are
+	   refused at once, naming the key and the ratios */
+	expect_error(TABLE1 "fluid_disk = 0 0 0.1\nt_end = 1\nl0 = 1e-6\n",
+		     (const char *[]){ "'l0'", "1.5e+04", "3.2e+04", "at most 32", NULL });
 	/* the level watch needs its columns, each of positive width */
 	expect_error(TABLE1 "fluid_disk = 0 0 0.1\nt_end = 3\nend_watch = level\nend_window = 1\n",
 		     (const char *[]){ "'end_columns'", "end_level_above", NULL });

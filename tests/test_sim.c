@@ -256,6 +256,30 @@ static void test_level_difference(void **state)
 	sim_free(&s);
 }
 
+/* A scene whose estimated memory exceeds the limit is refused before any particle is
+   made, with the estimate in the message: a drop of R = 0.3 (about 2,800 particles,
+   about 25 MB by the estimate) against a limit of 1 MB, then against 1 GB it builds. */
+static void test_memory_refused(void **state)
+{
+	(void)state;
+	struct case_params c;
+	struct mpf_error err = { 0 };
+	case_defaults(&c);
+	assert_int_equal(case_load_string(&c, TABLE1 "fluid_disk = 0 0 0.3\nt_end = 1\n", "test", &err), 0);
+	struct sim s;
+	setenv("MPF_MEMORY_LIMIT", "1e6", 1);
+	assert_int_not_equal(sim_init(&s, &c, &err), 0);
+	unsetenv("MPF_MEMORY_LIMIT");
+	assert_non_null(strstr(err.msg, "refused"));
+	assert_non_null(strstr(err.msg, "2.83e+03 particles"));
+	sim_free(&s);
+	setenv("MPF_MEMORY_LIMIT", "1e9", 1);
+	err = (struct mpf_error){ 0 };
+	assert_int_equal(sim_init(&s, &c, &err), 0);
+	unsetenv("MPF_MEMORY_LIMIT");
+	sim_free(&s);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -266,6 +290,7 @@ int main(void)
 		cmocka_unit_test(test_timing_partition),
 		cmocka_unit_test(test_full_hessian),
 		cmocka_unit_test(test_level_difference),
+		cmocka_unit_test(test_memory_refused),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
