@@ -594,6 +594,10 @@ static void test_gate(void **state)
 	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 2, &ck, &r, &err), MPF_OK);
 	assert_false(r.energy_pass);
 	((struct vv_item *)vv_get(&b[1], "sigma_energy"))->v = 0.0652;
+	/* judged alone (make verify-a), the route cannot be compared: not measured, not failed */
+	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 1, &ck, &r, &err), MPF_OK);
+	assert_true(!r.energy_measured && r.energy_pass);
+	assert_non_null(strstr(r.energy_note, "not both judged"));
 
 	/* the theory reference: each listed energy route against it, two-sample; a route
 	   0.0650 +- 0.0002 (inf dof) against 0.0653 +- 0.0001 (5 dof): Welch nu =
@@ -624,13 +628,14 @@ static void test_gate(void **state)
 	vv_gate_theory(gt, "full", b, 2, &th, &r);
 	assert_false(r.theory_pass);
 	assert_non_null(strstr(r.theory_note, "not computed"));
-	/* a benchmark without an energy route fails by name */
+	/* a benchmark left out of this judge is not held (make verify-film judges the film
+	   alone); when none is judged the test is not measured */
 	th.computed = 1;
 	assert_int_equal(vv_table_load(gt, tmp_write("gatet.ini", "[regression]\nalpha = 0.0027\n[theory]\n"
 						       "enforced = yes\nsubsets = full\nbenchmarks = c\nstarts = 6\n"
 						       "[reproduction]\nbenchmarks = a b\n"), &err), MPF_OK);
 	vv_gate_theory(gt, "full", b, 2, &th, &r);
-	assert_false(r.theory_pass);
+	assert_true(r.theory_pass && !r.theory_measured);
 	assert_non_null(strstr(r.theory_note, "c: not judged"));
 	vv_gate_theory(gt, "ci", b, 2, &th, &r);
 	assert_true(!r.theory_measured && r.theory_pass);

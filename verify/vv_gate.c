@@ -396,10 +396,15 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 			v[k] = a ? a->v : NAN;
 			e[k] = ae ? ae->v : NAN;
 		}
-		if (n != 2 || !x[0] || !x[1]) {
+		if (n != 2) {
+			snprintf(g->energy_note, sizeof g->energy_note, "gate.ini [consistency_energy] names %d benchmarks, "
+				 "not 2", n);
+			g->energy_pass = 0;
+		} else if (!x[0] || !x[1]) {
+			/* a judge of some of the case files (make verify-film): not measured here */
 			snprintf(g->energy_note, sizeof g->energy_note, "%s and %s: not both judged in this run",
 				 g->energy_names[0], g->energy_names[1]);
-			g->energy_pass = 0;
+			g->energy_measured = 0;
 		} else {
 			g->energy_a = v[0];
 			g->energy_b = v[1];
@@ -452,9 +457,12 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
 		const struct vv_bench *x = bench_named(b, nb, w);
 		const struct vv_item *v = x ? vv_get(x, "sigma_energy") : NULL, *e = x ? vv_get(x, "sigma_energy_err") : NULL;
 		if (!v || !e) {
-			g->theory_pass = 0;
+			/* a benchmark left out of this judge (make verify-film) is not held here;
+			   one judged without an energy route fails */
+			g->theory_pass &= !x;
 			at += (size_t)snprintf(g->theory_note + at, sizeof g->theory_note - at, "%s%s: %s", at ? "; " : "", w,
 					       x ? "no energy route" : "not judged in this run");
+			g->ntheory--;
 			continue;
 		}
 		double se, nu;
@@ -472,6 +480,8 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
 					       "%s%s %.5f +- %.5f: %+.2g against %.2g (k = %.2f, nu = %.3g)", at ? "; " : "", w,
 					       l->value, l->se, l->diff, l->tol, l->k, l->nu);
 	}
+	if (!g->ntheory && g->theory_pass)
+		g->theory_measured = 0;   /* none of them judged here */
 	/* the stress routes: every benchmark's sigma against the face's surface stress */
 	for (int i = 0; i < nb && g->nstress < 8; i++)
 		if (isfinite(b[i].sigma)) {
