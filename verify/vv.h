@@ -282,7 +282,7 @@ struct vv_gate {
 	int nstress;
 	struct vv_stress_line {
 		char name[64];
-		double value, ratio;
+		double ratio;
 	} stress_lines[8];
 	char theory_note[512];
 	/* consistency: the sigmas of gate.ini's [consistency] benchmarks agree,

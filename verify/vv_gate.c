@@ -156,6 +156,16 @@ double vv_gate_welch(double se_a, double nu_a, double se_b, double nu_b)
 	return den > 0 ? (a + b) * (a + b) / den : INFINITY;
 }
 
+/* Two independent draws a and b of one quantity (a run and its record, or two
+   estimates of one constant): they may differ by tol = k sqrt(se_a^2 + se_b^2), k the
+   quantile at alpha for the Welch degrees of freedom nu of the two. */
+static double two_draws_tol(double alpha, double se_a, double nu_a, double se_b, double nu_b, double *nu, double *k)
+{
+	*nu = vv_gate_welch(se_a, nu_a, se_b, nu_b);
+	*k = vv_gate_k(alpha, *nu);
+	return *k * sqrt(se_a * se_a + se_b * se_b);
+}
+
 static double parse_dof(const char *w)
 {
 	if (!strcmp(w, "inf"))
@@ -192,9 +202,7 @@ static void regress_estimate(struct vv_gate *g, const char *sec, const struct vv
 	l->recorded = v;
 	l->se_rec = se;
 	l->se_new = se_new;
-	l->nu = vv_gate_welch(se, parse_dof(dof), se_new, nu_new);
-	l->k = vv_gate_k(alpha, l->nu);
-	l->tol = l->k * sqrt(se * se + se_new * se_new);
+	l->tol = two_draws_tol(alpha, se, parse_dof(dof), se_new, nu_new, &l->nu, &l->k);
 	l->diff = value - v;
 	l->pass = fabs(l->diff) <= l->tol;
 	if (l->gate && !l->pass)
@@ -411,9 +419,7 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 			g->energy_se_a = e[0];
 			g->energy_se_b = e[1];
 			g->energy_diff = v[0] - v[1];
-			g->energy_nu = vv_gate_welch(e[0], nu[0], e[1], nu[1]);
-			g->energy_k = vv_gate_k(alpha, g->energy_nu);
-			g->energy_tol = g->energy_k * sqrt(e[0] * e[0] + e[1] * e[1]);
+			g->energy_tol = two_draws_tol(alpha, e[0], nu[0], e[1], nu[1], &g->energy_nu, &g->energy_k);
 			g->energy_pass = fabs(g->energy_diff) <= g->energy_tol;
 			snprintf(g->energy_note, sizeof g->energy_note,
 				 "%s %.5f +- %.5f, %s %.5f +- %.5f: difference %.2g against %.2g (k = %.2f, nu = %.3g)",
@@ -450,29 +456,25 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
 	size_t at = 0;
 	snprintf(buf, sizeof buf, "%s", list);
 	for (char *w = strtok(buf, " \t"); w && g->ntheory < 4; w = strtok(NULL, " \t")) {
-		struct vv_theory_line *l = &g->theory_lines[g->ntheory++];
-		memset(l, 0, sizeof *l);
-		snprintf(l->name, sizeof l->name, "%s", w);
-		l->value = l->se = l->diff = l->tol = l->nu = l->k = NAN;
 		const struct vv_bench *x = bench_named(b, nb, w);
 		const struct vv_item *v = x ? vv_get(x, "sigma_energy") : NULL, *e = x ? vv_get(x, "sigma_energy_err") : NULL;
 		if (!v || !e) {
 			/* a benchmark left out of this judge (make verify-film) is not held here;
 			   one judged without an energy route fails */
 			g->theory_pass &= !x;
-			at += (size_t)snprintf(g->theory_note + at, sizeof g->theory_note - at, "%s%s: %s", at ? "; " : "", w,
-					       x ? "no energy route" : "not judged in this run");
-			g->ntheory--;
+			if (at < sizeof g->theory_note)
+				at += (size_t)snprintf(g->theory_note + at, sizeof g->theory_note - at, "%s%s: %s",
+						       at ? "; " : "", w, x ? "no energy route" : "not judged in this run");
 			continue;
 		}
+		struct vv_theory_line *l = &g->theory_lines[g->ntheory++];
+		snprintf(l->name, sizeof l->name, "%s", w);
 		double se, nu;
 		redraw_of(x, "sigma_energy", &se, &nu);
 		l->value = v->v;
 		l->se = e->v;
 		l->diff = l->value - t->energy;
-		l->nu = vv_gate_welch(l->se, nu, t->energy_se, t->energy_nu);
-		l->k = vv_gate_k(alpha, l->nu);
-		l->tol = l->k * sqrt(l->se * l->se + t->energy_se * t->energy_se);
+		l->tol = two_draws_tol(alpha, l->se, nu, t->energy_se, t->energy_nu, &l->nu, &l->k);
 		l->pass = fabs(l->diff) <= l->tol;
 		g->theory_pass &= l->pass;
 		if (at < sizeof g->theory_note)
@@ -487,7 +489,6 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
 		if (isfinite(b[i].sigma)) {
 			struct vv_stress_line *s = &g->stress_lines[g->nstress++];
 			snprintf(s->name, sizeof s->name, "%s", b[i].name);
-			s->value = b[i].sigma;
 			s->ratio = b[i].sigma / t->stress;
 		}
 }
