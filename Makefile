@@ -167,7 +167,8 @@ test-needs: $(B)/report-values
 # `make -j2 study` runs them side by side; out/study/study.csv and study.tex collect them.
 STUDY_VARIANTS := default implicit_strain full_implicit self_term literal_N0 ps_clip \
                   unclipped_strain reading_S reading_S_full jitter dt_quarter full_implicit_N0 \
-                  dt_double dt_x4 full_implicit_dt_x4 res_below_re res_wide self_term_S_full
+                  dt_double dt_x4 full_implicit_dt_x4 res_below_re res_wide self_term_S_full \
+                  linear_implicit
 STUDY_default          :=
 STUDY_implicit_strain  := integrator=implicit_strain
 STUDY_full_implicit    := integrator=full_implicit
@@ -180,6 +181,8 @@ STUDY_reading_S_full   := reading=S integrator=full_implicit
 STUDY_jitter           := jitter=0.1 seed=2
 STUDY_dt_quarter       := dt=0.00025
 STUDY_full_implicit_N0 := integrator=full_implicit normalisation=N0
+# the linearly implicit step: one Newton step of the full-implicit system (newton = linear)
+STUDY_linear_implicit  := integrator=full_implicit newton=linear
 # the one combination of open readings whose theory puts the surface energy in the
 # paper's band (mpf verify/film.ini --theory --readings, docs/theory.md): the self term
 # in rho_s and N_s0, and the reading S of Table 1's two moduli

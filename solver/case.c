@@ -24,6 +24,7 @@ static const char *const solvers[] = { "cr", "cg", NULL };
 static const char *const preconds[] = { "woodbury", "block_jacobi", "none", "woodbury_amg", "auto", NULL };
 static const char *const factors[] = { "simplicial", "supernodal", "auto", NULL };
 static const char *const hessians[] = { "analytic", "fd", NULL };
+static const char *const newtons[] = { "full", "linear", NULL };
 static const char *const watches[] = { "none", "p_mech", "stress", "level", NULL };
 
 #define POS 1   /* lower bound is strict: value > lo */
@@ -88,6 +89,10 @@ static const struct key keys[] = {
 	{ "newton_tol", K_DOUBLE, OFF(newton_tol), 1, 0, 1, POS, NULL, 0, "full_implicit: Newton relative tolerance" },
 	{ "newton_eta", K_DOUBLE, OFF(newton_eta), 1, 0, 1, 0, NULL, 0,
 	  "full_implicit: largest forcing term of the inexact Newton steps (Eisenstat-Walker); 0: every linear solve to 0.1 newton_tol" },
+	{ "newton", K_ENUM, OFF(newton), 1, 0, 0, 0, newtons, 0,
+	  "full_implicit: full (inexact Newton to newton_tol) | linear (linearly implicit: one Newton step solved to newton_tol of |b|, another while the residual exceeds newton_accept)" },
+	{ "newton_accept", K_DOUBLE, OFF(newton_accept), 1, 0, 1, POS, NULL, 0,
+	  "newton = linear: the end-of-step relative residual above which another Newton step is taken" },
 	{ "hessian", K_ENUM, OFF(hessian), 1, 0, 0, 0, hessians, 0,
 	  "full_implicit: Hessian-vector products analytic (two linear pair sweeps) | fd (central differences of the force)" },
 	{ "settle_rate", K_DOUBLE, OFF(settle_rate), 1, 0, 1e6, 0, NULL, 0,
@@ -178,6 +183,8 @@ void case_defaults(struct case_params *c)
 	   by only ~50 in its first step (the strain clip and the r_e cut-off make the
 	   force piecewise smooth), so solving that step's linear system to 1e-7 is wasted */
 	c->newton_eta = 0.1;
+	c->newton = NEWTON_FULL;
+	c->newton_accept = 1e-2;
 	c->skin = 0.0;
 	c->hessian = HESSIAN_ANALYTIC;
 	c->output_every = 0.01;

@@ -28,6 +28,8 @@ enum case_precond {
 /* CHOLMOD's factorisation of alpha I + C C^T (precond.h: factor_resolve) */
 enum case_factor { FACTOR_SIMPLICIAL = 0, FACTOR_SUPERNODAL = 1, FACTOR_AUTO = 2 };
 enum case_hessian { HESSIAN_ANALYTIC = 0, HESSIAN_FD = 1 };
+/* full_implicit: Newton to newton_tol, or the linearly implicit step (integrator_full.c) */
+enum case_newton { NEWTON_FULL = 0, NEWTON_LINEAR = 1 };
 
 struct case_shapes {
 	int n;
@@ -70,11 +72,11 @@ struct case_params {
 	double end_columns[4];   /* level: the columns [a0, a1) and [b0, b1) in x */
 	double end_level_above;  /* level: the height levels are measured from [m] */
 	/* the [choice] full-implicit Newton settings */
-	int newton_max, hessian;
+	int newton_max, hessian, newton;
 	double skin;             /* Verlet skin of the neighbour list, units of l0 */
 	double settle_rate, settle_until;  /* settling drag rate [1/s] and its end time [s] */
 	double settle_lambda;              /* bulk viscosity while settling (0: lambda) */
-	double newton_tol, newton_eta;
+	double newton_tol, newton_eta, newton_accept;
 	/* bookkeeping: which keys were given */
 	unsigned char given[128];
 };

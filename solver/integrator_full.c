@@ -376,7 +376,24 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		U[n + i] = i < nf ? f.vn[i] : 0.0;
 	}
 	double bnorm = 0.0, rnorm = INFINITY, rprev = INFINITY, eta = 0.0;
-	int it, lin_total = 0;
+	/* newton = linear, the linearly implicit step: each Newton step is solved to
+	   newton_tol of |b| and the step ends once the residual at its end is at most
+	   newton_accept, so one Newton step and two residuals per step where that holds,
+	   against about three and four of the inexact Newton iteration to newton_tol. It is
+	   the Newton step of backward Euler from u_n (a Rosenbrock-type step), first order
+	   like backward Euler; the residual it leaves is O(dt^2) in the velocities.
+	   Measured and not adopted (one thread, the other core busy alike): after one
+	   Newton step the relative residual is far from small in the static benchmarks,
+	   a geometric mean of 0.1 over t < 0.5 of the R = 0.3 capillary drop, up to 2, and
+	   1e-2 to 1e-4 later (the strain clip switches particles between active and not,
+	   so Newton is only piecewise quadratic), and the one tight solve costs more CR
+	   iterations than the inexact steps: the R = 0.3 capillary drop to t = 3, side by
+	   side, 150.6 s against 149.7 s for newton = full (1.57 against 2.55 Newton steps
+	   and 9.2 against 7.8 CR iterations a step); the rise over t < 0.2, three
+	   interleaved rounds, 85.2 against 99.1 ms a step (medians; 1.78 against 3.0
+	   Newton steps). The numeric factorisation of S, once a step either way, stays. */
+	int linear = s->c.newton == NEWTON_LINEAR, it, lin_total = 0;
+	double accept = linear ? fmax(s->c.newton_accept, s->c.newton_tol) : s->c.newton_tol;
 	for (it = 0; it <= s->c.newton_max; it++) {
 		for (size_t i = 0; i < n; i++) {
 			f.X[i] = i < nf ? f.xn[i] + dt * U[i] : f.xn[i];
@@ -416,7 +433,9 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		if (it == 0)
 			bnorm = sqrt(b2);
 		rnorm = bnorm > 0 ? sqrt(r2) / bnorm : 0.0;
-		if (rnorm <= s->c.newton_tol || it == s->c.newton_max)
+		/* the linearly implicit step takes its Newton step even where the residual at
+		   u_n is already below newton_accept (a small step of a fast flow) */
+		if (rnorm <= s->c.newton_tol || (rnorm <= accept && it > 0) || it == s->c.newton_max)
 			break;
 		memset(du, 0, 2 * n * sizeof *du);
 		struct linsolve_result lr;
@@ -428,7 +447,9 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		   solves every step to 0.1 newton_tol. The finite-difference products are good
 		   to ~1e-9 only. */
 		double tol = fmax(1e-9, 0.1 * s->c.newton_tol);
-		if (s->c.newton_eta > 0.0) {
+		if (linear)
+			tol = fmin(0.1, fmax(1e-9, s->c.newton_tol / rnorm));
+		else if (s->c.newton_eta > 0.0) {
 			double e = it == 0 ? s->c.newton_eta : 0.9 * (rnorm / rprev) * (rnorm / rprev);
 			if (it > 0 && 0.9 * eta * eta > 0.1)
 				e = fmax(e, 0.9 * eta * eta);
@@ -452,11 +473,14 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	s->lres.iterations = lin_total;
 	s->lres.residual = rnorm;
 	s->iters_total += lin_total;
-	if (rnorm > s->c.newton_tol) {
+	s->newton_total += it;
+	if (rnorm > s->residual_max)
+		s->residual_max = rnorm;
+	if (rnorm > accept) {
 		free(U);
 		full_free(&f);
-		return mpf_fail(err, MPF_ENOCONV, "step %ld, t = %.6g: full_implicit: Newton reached only %.3g in %d steps (newton_tol %g)",
-				s->step + 1, s->t + dt, rnorm, s->c.newton_max, s->c.newton_tol);
+		return mpf_fail(err, MPF_ENOCONV, "step %ld, t = %.6g: full_implicit: Newton reached only %.3g in %d steps (%s %g)",
+				s->step + 1, s->t + dt, rnorm, s->c.newton_max, linear ? "newton_accept" : "newton_tol", accept);
 	}
 	double t2 = omp_get_wtime();
 	/* the dissipation at the operator of the step, then the new state */

@@ -149,6 +149,10 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 	fprintf(f, "  \"preconditioner_factorisations\": %ld,\n", woodbury_factorisations(s->pc));
 	fprintf(f, "  \"factorisation\": \"%s\",\n  \"blas\": \"%s\",\n", precond_factor_name(s->precond, s->factor), precond_blas());
 	fprintf(f, "  \"inner_iterations\": %.4g,\n", woodbury_inner_iterations(s->pc));
+	if (s->c.integrator == INTEG_FULL_IMPLICIT)
+		fprintf(f, "  \"newton\": \"%s\",\n  \"newton_steps_per_step\": %.5g,\n  \"newton_residual_max\": %.4g,\n",
+			s->c.newton == NEWTON_LINEAR ? "linear" : "full",
+			s->step ? (double)s->newton_total / s->step : 0.0, s->residual_max);
 	fprintf(f, "  \"N0\": %.12g,\n  \"M0\": %.12g,\n  \"Ns0\": %.12g,\n  \"Cn\": %.12g,\n"
 		"  \"kappa\": %.12g,\n  \"lambda\": %.12g,\n  \"rho0\": %.12g,\n  \"dt_limit_surface\": %.6g,\n",
 		s->k.N0, s->k.M0, s->k.Ns0, s->k.Cn, s->c.kappa, s->c.lambda, s->k.rho0, dt_limit);

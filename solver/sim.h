@@ -124,6 +124,8 @@ struct sim {
 	/* statistics of the last step */
 	struct linsolve_result lres;
 	long iters_total;
+	long newton_total;    /* full_implicit: Newton steps over the run */
+	double residual_max;  /* full_implicit: the largest end-of-step relative residual */
 	struct timing tm;
 };
 

@@ -157,6 +157,58 @@ static void test_full_implicit(void **state)
 	full_implicit_case("surface_model = pairwise\npair_strength = 1");
 }
 
+/* The linearly implicit step (newton = linear) on the drop of full_implicit_case.
+   With newton_accept at or below newton_tol it iterates to the fixed point of the
+   full Newton iteration, so the two runs end within the Newton tolerance's reach of
+   each other (a relative residual of 1e-6 leaves |du| ~ 1e-6 |u| a step: 1e-8 l0 in
+   50 steps here; the bound is 1e-6 l0). With its default acceptance (1e-2) every step
+   ends at or below it, in fewer Newton steps than the full iteration's, and momentum
+   stays conserved: every force and the dissipative operator are antisymmetric pair
+   terms, so only the linear residual's sum moves it. The energy of the step, which
+   no longer solves backward Euler exactly, is printed here and checked on every
+   benchmark run (energy_budget, emech_monotone). */
+static void test_linear_newton(void **state)
+{
+	(void)state;
+	const char *modes[] = { "newton = full", "newton = linear\nnewton_accept = 1e-9", "newton = linear" };
+	struct sim s[3];
+	for (int q = 0; q < 3; q++) {
+		char text[1024];
+		snprintf(text, sizeof text, "%sstrain_rate = 1\ntranslate = 0.3 0.1\ndomain = -1 -1 1 1\n"
+			 "integrator = full_implicit\n%s\n", DROP, modes[q]);
+		sim_from_text(&s[q], text);
+	}
+	struct diag d;
+	sim_diagnose(&s[2], &d);
+	double e0 = d.ekin + d.ep + d.es + d.eg, p0 = hypot(d.px, d.py), rise = 0;
+	struct mpf_error err = { 0 };
+	const int steps = 50;
+	for (int k = 0; k < steps; k++) {
+		for (int q = 0; q < 3; q++)
+			if (sim_step(&s[q], &err))
+				fail_msg("step (%s): %s", modes[q], err.msg);
+		sim_diagnose(&s[2], &d);
+		rise = fmax(rise, d.ekin + d.ep + d.es + d.eg + d.dissipated - e0);
+	}
+	double dmax = 0, dlin = 0;
+	for (size_t i = 0; i < s[0].P.nf; i++) {
+		dmax = fmax(dmax, hypot(s[1].P.x[i] - s[0].P.x[i], s[1].P.y[i] - s[0].P.y[i]));
+		dlin = fmax(dlin, hypot(s[2].P.x[i] - s[0].P.x[i], s[2].P.y[i] - s[0].P.y[i]));
+	}
+	double l0 = s[0].c.l0, dp = fabs(hypot(d.px, d.py) - p0) / p0;
+	print_message("  linear to newton_tol: %.2e l0 from full Newton; linear: %.2e l0, %.2f Newton steps a step "
+		      "(full: %.2f), largest residual %.2e, rise of E + D %.2e of E0, |dP|/P %.2e\n",
+		      dmax / l0, dlin / l0, (double)s[2].newton_total / steps, (double)s[0].newton_total / steps,
+		      s[2].residual_max, rise / e0, dp);
+	assert_true(dmax <= 1e-6 * l0);
+	assert_true(s[1].residual_max <= s[1].c.newton_tol);
+	assert_true(s[2].residual_max <= s[2].c.newton_accept);
+	assert_true(s[2].newton_total < s[0].newton_total);
+	assert_true(dp <= 1e-10);
+	for (int q = 0; q < 3; q++)
+		sim_free(&s[q]);
+}
+
 /* struct timing's partition (check_timing) after one symplectic step. The initial
    list build of sim_init used to be counted in search and not in neighbour, so
    run.json's "fields" (neighbour - search) went negative in short runs (5 steps of
@@ -287,6 +339,7 @@ int main(void)
 		cmocka_unit_test(test_energy_budget_order),
 		cmocka_unit_test(test_energy_with_surface_tension),
 		cmocka_unit_test(test_full_implicit),
+		cmocka_unit_test(test_linear_newton),
 		cmocka_unit_test(test_timing_partition),
 		cmocka_unit_test(test_full_hessian),
 		cmocka_unit_test(test_level_difference),
