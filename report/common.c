@@ -17,10 +17,15 @@
 const char *const BENCH[NBENCH] = {"droplet_oscillation", "capillary_pressure", "capillary_rise", "film"};
 const char *const BENCH_TITLE[NBENCH] = {"Droplet oscillation (Eq.~(12))", "Capillary pressure (Eq.~(13))",
 					 "Capillary rise (Eq.~(14))", "Flat film (surface stress)"};
-const double SIGMA_PAPER[NBENCH] = {0.044, 0.037, 0.041, NAN};
-const double BAND_LO = 0.033, BAND_HI = 0.048, RATIO_MAX = 1.25;
-/* seed section 3.3 (Fig. 8): h1 - h2, R1, R2 in m; section 3.1: the drop's R in m */
-const double RISE_PAPER_DH = 0.54, RISE_PAPER_R1 = 0.06, RISE_PAPER_R2 = 0.30, DROP_PAPER_R = 0.3;
+
+/* results.json's verdict on benchmark b against the paper's band (vv judge): 1 inside,
+   0 outside, -1 no sigma */
+int in_band(const struct ctx *c, int b)
+{
+	char path[96];
+	sfmt(path, sizeof path, "gate.reproduction.in_band.%s", BENCH[b]);
+	return jbool(jpath(c->res, path));
+}
 
 /* snprintf that truncates quietly: names and paths here are far shorter than the buffers */
 int sfmt(char *dst, size_t cap, const char *fmt, ...)

@@ -33,43 +33,40 @@ static void pm(FILE *f, double v, double e, int digits)
 	}
 }
 
-/* "inside" / "outside" the reproduction band, or nothing when sigma is missing */
-static void band(FILE *f, double s)
+/* "inside" / "outside" the reproduction band (vv judge), or nothing when sigma is missing */
+static void band(FILE *f, const struct ctx *c, int b)
 {
-	if (isfinite(s))
-		fprintf(f, ", %s the band", s >= BAND_LO && s <= BAND_HI ? "inside" : "outside");
+	int in = in_band(c, b);
+	if (in >= 0)
+		fprintf(f, ", %s the band", in ? "inside" : "outside");
 }
 
 static void drop_item(FILE *f, const struct ctx *c)
 {
 	struct json_object *d = bench(c, B_DROP);
-	double R = jnum_any(d, (const char *const[]){"radius_equivalent", "R", NULL});
-	const char *rsrc = "ours";
-	if (!isfinite(R)) {
-		R = DROP_PAPER_R;
-		rsrc = "the paper's";
-	}
-	double rho = density(c), sp = c->paper[B_DROP];
-	/* Eq. (12), mode 2 in 2D, undamped: omega0^2 = 6 sigma / (rho R^3) */
-	double T = rho > 0 && sp > 0 ? 2 * PI * sqrt(rho * R * R * R / (6 * sp)) : NAN;
+	double R = jnum(jkey(d, "radius_equivalent")), rho = jnum(jkey(d, "density")), sp = c->paper[B_DROP];
+	double T = jnum(jkey(d, "paper_period"));
 	double P = jnum(jkey(d, "period"));
 	fputs("\\item \\textbf{Droplet oscillation:} period ", f);
 	pm(f, P, jnum(jkey(d, "period_err")), 4);
 	fputs("~s (damping rate ", f);
 	tex_num(f, jnum(jkey(d, "gamma")), 3);
 	fputs("~1/s); the paper's $\\sigma = ", f);
-	fprintf(f, "%g$ implies by Eq.~(12) a period $2\\pi\\sqrt{\\rho R^3 / (6 \\cdot %g)} = $ ", sp, sp);
+	tex_in_math(f, "%g", sp);
+	fputs("$ implies by Eq.~(12) a period $2\\pi\\sqrt{\\rho R^3 / (6 \\cdot ", f);
+	tex_in_math(f, "%g", sp);
+	fputs(")} = $ ", f);
 	tex_num(f, T, 3);
 	fputs("~s for $\\rho = $ ", f);
 	tex_num(f, rho, 3);
 	fputs("~kg/m$^2$ and $R = $ ", f);
 	tex_num(f, R, 3);
-	fprintf(f, "~m (%s)", rsrc);
+	fputs("~m (ours)", f);
 	against(f, P, T);
 	fputs("; our $\\sigma = $ ", f);
 	pm(f, c->sigma[B_DROP], c->sigma_err[B_DROP], 4);
 	fputs("~N/m", f);
-	band(f, c->sigma[B_DROP]);
+	band(f, c, B_DROP);
 	fputs(".\n", f);
 }
 
@@ -83,12 +80,14 @@ static void press_item(FILE *f, const struct ctx *c)
 	fputs("~N/m with intercept ", f);
 	pm(f, m.intercept, m.intercept_err, 3);
 	fputs("~N/m", f);
-	band(f, m.sigma);
+	band(f, c, B_PRESS);
 	fputs("; the paper's Eq.~(6) pressure, shown beside it, gives $\\sigma = $ ", f);
 	pm(f, e.sigma, e.sigma_err, 4);
 	fputs("~N/m with intercept ", f);
 	pm(f, e.intercept, e.intercept_err, 3);
-	fprintf(f, "~N/m; the paper has $\\sigma = %g$~N/m through the origin. ", c->paper[B_PRESS]);
+	fputs("~N/m; the paper has $\\sigma = ", f);
+	tex_in_math(f, "%g", c->paper[B_PRESS]);
+	fputs("$~N/m through the origin. ", f);
 	if (isfinite(m.sigma) && isfinite(e.sigma) && m.sigma > 0)
 		fprintf(f, "Eq.~(6) reads %.2f times the mechanical slope: ", e.sigma / m.sigma);
 	else
@@ -102,15 +101,14 @@ static void rise_item(FILE *f, const struct ctx *c)
 	struct json_object *r = bench(c, B_RISE);
 	double dh = jnum(jkey(r, "h1_minus_h2")), pdh = jnum(jkey(r, "paper_h1_minus_h2"));
 	double pr1 = jnum(jkey(r, "paper_r1")), pr2 = jnum(jkey(r, "paper_r2"));
-	pdh = isfinite(pdh) ? pdh : RISE_PAPER_DH;
-	pr1 = isfinite(pr1) ? pr1 : RISE_PAPER_R1;
-	pr2 = isfinite(pr2) ? pr2 : RISE_PAPER_R2;
 	double shg = jnum(jkey(r, "sigma_half_gaps"));
 	fputs("\\item \\textbf{Capillary rise:} $h_1 - h_2 = $ ", f);
 	tex_num(f, dh, 3);
 	fputs("~m (spread ", f);
 	tex_num(f, jnum(jkey(r, "h1_minus_h2_spread")), 2);
-	fprintf(f, ") against the paper's %g~m", pdh);
+	fputs(") against the paper's ", f);
+	tex_num(f, pdh, 3);
+	fputs("~m", f);
 	against(f, dh, pdh);
 	double rate = jnum(jkey(r, "h_rate_second_half"));
 	if (jbool(jkey(check(c, "capillary_rise.equilibrium"), "pass")) == 0 && isfinite(rate)) {
@@ -120,7 +118,13 @@ static void rise_item(FILE *f, const struct ctx *c)
 	}
 	fputs("; with the half-gap radii of complete wetting Eq.~(14) gives $\\sigma_\\mathrm{half\\,gaps} = $ ", f);
 	tex_num(f, shg, 3);
-	fprintf(f, "~N/m (the paper's $\\sigma = %g$ rests on $R_1 = %g$, $R_2 = %g$~m)", c->paper[B_RISE], pr1, pr2);
+	fputs("~N/m (the paper's $\\sigma = ", f);
+	tex_in_math(f, "%g", c->paper[B_RISE]);
+	fputs("$ rests on $R_1 = ", f);
+	tex_in_math(f, "%g", pr1);
+	fputs("$, $R_2 = ", f);
+	tex_in_math(f, "%g", pr2);
+	fputs("$~m)", f);
 	against(f, shg, c->paper[B_RISE]);
 	fputs("; the fitted radii $R_1 = $ ", f);
 	tex_num(f, jnum(jkey(r, "r1")), 3);
@@ -129,7 +133,7 @@ static void rise_item(FILE *f, const struct ctx *c)
 	fputs("~m give $\\sigma = $ ", f);
 	pm(f, c->sigma[B_RISE], c->sigma_err[B_RISE], 4);
 	fputs("~N/m", f);
-	band(f, c->sigma[B_RISE]);
+	band(f, c, B_RISE);
 	fputs(".\n", f);
 }
 
@@ -197,7 +201,7 @@ static void consistency(FILE *f, const struct ctx *c)
 				: pass == 1 ? "PASS" : pass == 0 ? "FAIL" : "NO VERDICT");
 	macro_text(f, "ConsistEnforced", enf == 1 ? "enforced" : enf == 0 ? "not enforced" : "enforcement not stated");
 	macro_num(f, "ConsistRatio", ratio, 3);
-	macro_num(f, "ConsistLimit", isfinite(limit) ? limit : RATIO_MAX, 3);
+	macro_num(f, "ConsistLimit", limit, 3);
 	macro_text(f, "ConsistSource", src);
 	macro_begin(f, "ConsistBenchmarks");
 	int k = 0;

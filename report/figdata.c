@@ -93,13 +93,10 @@ void write_plot_data(struct ctx *c)
 		gp_num(f, "fit_t1", t1);
 		gp_num(f, "fit_period", jnum(jkey(d, "period")));
 		gp_num(f, "crest", crest);
-		double R = jnum_any(d, (const char *const[]){"R", "radius_equivalent", NULL});
-		gp_num(f, "R", R);
-		if (!isfinite(R))
-			R = 0.3;   /* seed section 3.1 */
-		/* Eq. (12) with the paper's sigma, rho = rho0 = 1 (Table 1: m / l0^2) */
-		fprintf(f, "sigma_paper = %.6g\ntau_paper = %.10g\n", SIGMA_PAPER[0],
-			2 * PI * sqrt(R * R * R / (6 * SIGMA_PAPER[0])));
+		gp_num(f, "R", jnum(jkey(d, "radius_equivalent")));
+		/* Eq. (12) with the paper's sigma (vv judge) */
+		gp_num(f, "sigma_paper", c->paper[B_DROP]);
+		gp_num(f, "tau_paper", jnum(jkey(d, "paper_period")));
 		fclose(f);
 	}
 	f = open_out(c->data, "capillary_pressure.dat");
@@ -133,7 +130,7 @@ void write_plot_data(struct ctx *c)
 		gp_num(f, "intercept_mech", m.intercept);
 		gp_num(f, "sigma_eq6", e6.sigma);
 		gp_num(f, "intercept_eq6", e6.intercept);
-		fprintf(f, "sigma_paper = %.6g\n", SIGMA_PAPER[B_PRESS]);
+		gp_num(f, "sigma_paper", c->paper[B_PRESS]);
 		fclose(f);
 	}
 	/* Fig. 8: circle centres and radii from results.json where it has them, else the

@@ -150,13 +150,10 @@ void write_select(struct ctx *c)
 	   Eq. (12) with the paper's sigma). */
 	struct snaps s;
 	snaps_list(c->dir_drop, &s);
-	double R = jnum_any(bench(c, 0), (const char *const[]){"R", "radius_equivalent", NULL});
-	if (!isfinite(R))
-		R = 0.3;
 	double T = jnum(jpath(bench(c, 0), "period"));
 	const char *Tsrc = "the fitted period";
 	if (!isfinite(T) || T <= 0) {
-		T = 2 * PI * sqrt(R * R * R / (6 * SIGMA_PAPER[0]));
+		T = jnum(jpath(bench(c, 0), "paper_period"));
 		Tsrc = "no fitted period: Eq. (12) with the paper's sigma";
 	}
 	int idx[16], m = s.n ? pick_times(&s, 0, T, 9, idx) : 0;

@@ -11,11 +11,10 @@
 void write_sentences(FILE *f, struct ctx *c)
 {
 	struct json_object *d = bench(c, B_DROP), *r = bench(c, B_RISE);
-	double R = jnum_any(d, (const char *const[]){"radius_equivalent", "R", NULL});
-	double Ru = isfinite(R) ? R : DROP_PAPER_R, rho = density(c);
+	double Ru = jnum(jkey(d, "radius_equivalent"));
 	double T = jnum(jkey(d, "period"));
-	/* Eq. (12), mode 2 in 2D, undamped; rho0 = 1 (Table 1) when no case says */
-	double taup = 2 * PI * sqrt((isfinite(rho) ? rho : 1.0) * Ru * Ru * Ru / (6 * SIGMA_PAPER[0]));
+	/* Eq. (12) with the paper's sigma, undamped (vv judge) */
+	double taup = jnum(jkey(d, "paper_period"));
 	macro_begin(f, "DropletSentence");
 	fputs("Our fitted period is $\\tau = $ ", f);
 	tex_num(f, T, 4);
@@ -29,9 +28,14 @@ void write_sentences(FILE *f, struct ctx *c)
 	tex_num(f, jnum(jkey(d, "fit_t1")), 3);
 	fputs("$]$~s), giving $\\sigma = $ ", f);
 	tex_num(f, c->sigma[0], 3);
-	fprintf(f, "~N/m; the paper's $\\sigma = %g$ implies $\\tau = %.3f$~s by Eq.~(12) for $R = %g$~m", SIGMA_PAPER[0],
-		taup, Ru);
-	if (isfinite(T) && T > 0)
+	fputs("~N/m; the paper's $\\sigma = ", f);
+	tex_in_math(f, "%g", c->paper[B_DROP]);
+	fputs("$ implies $\\tau = ", f);
+	tex_in_math(f, "%.3f", taup);
+	fputs("$~s by Eq.~(12) for $R = ", f);
+	tex_in_math(f, "%g", Ru);
+	fputs("$~m", f);
+	if (isfinite(T) && T > 0 && isfinite(taup))
 		fprintf(f, " (our period is %.2f times that)", T / taup);
 	fputs(".", f);
 	macro_end(f);
@@ -53,9 +57,11 @@ void write_sentences(FILE *f, struct ctx *c)
 	tex_num(f, e6.sigma_err, 2);
 	fputs("~N/m with intercept ", f);
 	tex_num(f, e6.intercept, 3);
-	fprintf(f, "~N/m; the paper's line $\\sigma = %g$ passes through the origin", SIGMA_PAPER[B_PRESS]);
-	if (isfinite(m.sigma))
-		fprintf(f, " (our mechanical slope is %.2f times the paper's)", m.sigma / SIGMA_PAPER[B_PRESS]);
+	fputs("~N/m; the paper's line $\\sigma = ", f);
+	tex_in_math(f, "%g", c->paper[B_PRESS]);
+	fputs("$ passes through the origin", f);
+	if (isfinite(m.sigma / c->paper[B_PRESS]))
+		fprintf(f, " (our mechanical slope is %.2f times the paper's)", m.sigma / c->paper[B_PRESS]);
 	fputs(". Eq.~(6) reads high: in the relaxed drop's disordered bulk the many-body force does not vanish "
 	      "and Eq.~(6) omits the tension it carries (reproduction study).", f);
 	/* does P_mech R follow the surface's density (the radii in the order of density)? */

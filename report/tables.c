@@ -42,7 +42,7 @@ void sigma_row(FILE *f, const struct ctx *c, int b)
 		fputs(" & ", f);
 		if (!isfinite(s))
 			fputs("\\textcolor{red}{n/a}", f);
-		else if (s >= BAND_LO && s <= BAND_HI)
+		else if (in_band(c, b) == 1)
 			fputs("\\textcolor{okgreen}{yes}", f);
 		else
 			fputs("\\textcolor{red}{no}", f);

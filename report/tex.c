@@ -73,6 +73,15 @@ void tex_text(FILE *f, const char *s)
 }
 
 /* A number in math mode with `digits` significant digits, "n/a" when not finite. */
+/* a number inside math in the format fmt, or \mathrm{n/a} when it is missing */
+void tex_in_math(FILE *f, const char *fmt, double v)
+{
+	if (!isfinite(v))
+		fputs("\\mathrm{n/a}", f);
+	else
+		fprintf(f, fmt, v);
+}
+
 void tex_num(FILE *f, double v, int digits)
 {
 	if (!isfinite(v)) {
@@ -284,8 +293,7 @@ void write_values(struct ctx *c)
 
 	/* the four sigmas; the reproduction's agreement over the benchmarks it lists */
 	const char *rlist = jstr(jkey(rp, "benchmarks"));
-	double smin = INFINITY, smax = -INFINITY;
-	int nsig = 0, nrep = 0, inband = 1;
+	int nsig = 0, nrep = 0;
 	for (int b = 0; b < NBENCH; b++) {
 		struct json_object *o = bench(c, b);
 		c->sigma[b] = jnum(jkey(o, "sigma"));
@@ -295,18 +303,14 @@ void write_values(struct ctx *c)
 		c->nreal[b] = k && json_object_is_type(k, json_type_array) ? (int)json_object_array_length(k) : -1;
 		double chi2 = jnum(jkey(o, "scatter_chi2")), dof = jnum(jkey(o, "scatter_dof"));
 		c->scatter[b] = dof > 0 && chi2 >= 0 ? sqrt(chi2 / dof) : NAN;
-		double pp = jnum_any(o, (const char *const[]){"paper_sigma", "sigma_paper", "paper", "reference", NULL});
-		c->paper[b] = isfinite(pp) ? pp : SIGMA_PAPER[b];
+		/* the paper's values come from results.json (vv judge reads reference/paper.ini) */
+		c->paper[b] = jnum(jkey(o, "paper_sigma"));
 		/* without a list in results.json: the benchmarks with a paper value */
 		if (rlist ? !listed(rlist, BENCH[b]) : !isfinite(c->paper[b]))
 			continue;
 		nrep++;
-		if (isfinite(c->sigma[b])) {
-			smin = fmin(smin, c->sigma[b]);
-			smax = fmax(smax, c->sigma[b]);
+		if (isfinite(c->sigma[b]))
 			nsig++;
-		}
-		inband &= isfinite(c->sigma[b]) && c->sigma[b] >= BAND_LO && c->sigma[b] <= BAND_HI;
 	}
 	c->theory_stress = jnum(jpath(c->res, "theory.stress"));
 	c->theory_stress_se = jnum(jpath(c->res, "theory.stress_se"));
@@ -314,19 +318,19 @@ void write_values(struct ctx *c)
 	for (int b = 0; b < NBENCH; b++)
 		sigma_row(f, c, b);
 	macro_end(f);
-	double ratio = nsig == nrep && nsig > 1 && smin > 0 ? smax / smin : NAN;
+	/* the reproduction's ratio and verdicts, as vv judge wrote them */
+	double ratio = nsig == nrep && nsig > 1 ? jnum(jkey(rp, "ratio")) : NAN;
 	fprintf(f, "\\newcommand\\NRepro{%d}\n", nrep);
 	macro_num(f, "SigmaRatio", ratio, 3);
-	macro_text(f, "SigmaRatioState", state(isfinite(ratio) ? ratio <= RATIO_MAX : -1));
-	macro_text(f, "BandState", state(nsig == nrep && nrep ? inband : -1));
+	macro_text(f, "SigmaRatioState", state(isfinite(ratio) ? jbool(jkey(rp, "ratio_pass")) : -1));
+	macro_text(f, "BandState", state(nsig == nrep && nrep ? jbool(jkey(rp, "band_pass")) : -1));
 	double lo = NAN, hi = NAN;
 	double band[2];
 	if (jnums(jkey(rp, "band"), band, 2) == 2)
 		lo = band[0], hi = band[1];
-	macro_num(f, "BandLo", isfinite(lo) ? lo : BAND_LO, 3);
-	macro_num(f, "BandHi", isfinite(hi) ? hi : BAND_HI, 3);
-	double rm = jnum_any(rp, (const char *const[]){"max_over_min_limit", "max_ratio", "ratio_max", NULL});
-	macro_num(f, "RatioMax", isfinite(rm) ? rm : RATIO_MAX, 3);
+	macro_num(f, "BandLo", lo, 3);
+	macro_num(f, "BandHi", hi, 3);
+	macro_num(f, "RatioMax", jnum(jkey(rp, "max_over_min_limit")), 3);
 	macro_text(f, "GateEnforced", enforced(jbool(jkey(rg, "enforced"))));
 	macro_text(f, "ReproEnforced", enforced(jbool(jkey(rp, "enforced"))));
 

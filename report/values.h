@@ -23,9 +23,6 @@ enum { B_DROP, B_PRESS, B_RISE, B_FILM };
    the brief; the paper's capillary-rise lengths (section 3.3, Fig. 8). */
 extern const char *const BENCH[NBENCH];
 extern const char *const BENCH_TITLE[NBENCH];
-extern const double SIGMA_PAPER[NBENCH];
-extern const double BAND_LO, BAND_HI, RATIO_MAX;
-extern const double RISE_PAPER_DH, RISE_PAPER_R1, RISE_PAPER_R2, DROP_PAPER_R;
 
 /* What the tool reads and what it found. */
 struct ctx {
@@ -73,11 +70,13 @@ struct press_fit {
 void press_measures(const struct ctx *c, struct press_fit *mech, struct press_fit *eq6);
 /* rho0 = m / l0^2 of the case as run (else table1.ini), NaN if neither says */
 double density(const struct ctx *c);
+int in_band(const struct ctx *c, int b);
 /* name is a word of the blank-separated list (NULL list: every name is) */
 int listed(const char *list, const char *name);
 
 /* --- LaTeX text, numbers, macros and values.tex (tex.c) --- */
 void tex_text(FILE *f, const char *s);
+void tex_in_math(FILE *f, const char *fmt, double v);
 void tex_num(FILE *f, double v, int digits);
 void tex_value(FILE *f, const char *s);
 void tex_json(FILE *f, struct json_object *o);

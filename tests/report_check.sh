@@ -174,7 +174,8 @@ results4() {
   "benchmarks": {
     "droplet_oscillation": {"method": "oscillation", "sigma": 0.1138, "sigma_err": 0.0071, "sigma_spread": 0.0123,
       "sigma_realisations": [0.1012, 0.1150, 0.1252], "scatter_chi2": 2.1, "scatter_dof": 2, "paper_sigma": 0.044,
-      "radius_equivalent": 0.3, "fit_t0": 1, "fit_t1": 5, "period": 1.252, $pe "gamma": 0.051},
+      "radius_equivalent": 0.3, "density": 1, "paper_period": 2.345, "fit_t0": 1, "fit_t1": 5, "period": 1.252,
+      $pe "gamma": 0.051},
     "capillary_pressure": {"method": "laplace", "sigma": 0.0970, "sigma_err": 0.0040, "sigma_spread": 0.0052,
       "sigma_realisations": [0.092, 0.097, 0.102], "scatter_chi2": 9.5, "scatter_dof": 10, "paper_sigma": 0.037,
       "intercept": 0.012, "intercept_err": 0.010, "sigma_eq6": 0.1730, "sigma_eq6_err": 0.0060,
@@ -202,6 +203,9 @@ results4() {
              "note": "film 0.06514 +- 0.00018: -0.00039 against 0.0014 (k = 6.55, nu = 4.05)"},
            "reproduction": {"pass": false, "enforced": false, "verdict": "NOT REPRODUCED", "band": [0.033, 0.048],
              "max_over_min_limit": 1.25, "benchmarks": "droplet_oscillation capillary_pressure capillary_rise",
+             "ratio": 1.173, "ratio_pass": true, "band_pass": false,
+             "in_band": {"droplet_oscillation": false, "capillary_pressure": false, "capillary_rise": true,
+               "film": false},
              "reasons": ["droplet_oscillation sigma 0.1138 outside [0.033, 0.048]"]}},
   "theory": {"energy": 0.06553, "energy_se": 0.00012, "stress": 0.0750, "stress_se": 0.0047, "starts": 6},
   "runs": {"droplet_oscillation/s1": {"wall_s": 1.5, "particles": 81, "steps": 500, "status": "ok"}},
@@ -348,8 +352,11 @@ check "the film has no paper value (--); theory: the face's stress and the ratio
 check "page one gives the theory verdict with the face's energy and the route's test" has "$p" \
 	"against theory: PASS" "0.06553 ± 0.00012" "film 0.06514 +- 0.00018: -0.00039 against 0.0014"
 f2=$(front "$C")
-check "oscillation: the period and the period the paper's sigma implies" has "$f2" \
-	"period 1.252 ± 0.0041 s" "= 2.01 s" "does not match"
+# the fixture's paper_period (2.345) and in_band verdicts are synthetic, not what Eq. (12) and
+# the band give: the report must typeset vv judge's numbers, not compute its own
+check "oscillation: the period and the period the paper's sigma implies, from results.json" has "$f2" \
+	"period 1.252 ± 0.0041 s" "= 2.35 s" "does not match"
+check "the band verdicts are results.json's" has "$f2" "0.1138 ± 0.0071 N/m, outside the band" "inside the band"
 check "capillary pressure: mechanical of record, Eq. (6) beside it, why Eq. (6) reads high" has "$f2" \
 	"measure of record, gives σ = 0.097 ± 0.004 N/m with intercept 0.012 ± 0.01" \
 	"gives σ = 0.173 ± 0.006 N/m with intercept 0.214 ± 0.02" "Eq. (6) reads 1.78 times" "omits the tension"

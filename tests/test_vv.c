@@ -19,6 +19,21 @@
 
 
 /* sigma = rho R^3 (omega^2 + gamma^2) / 6, and its error against finite differences */
+/* Eq. (12) in one place: the period of the paper's drop (R = 0.3, rho = 1) at the
+   paper's sigma 0.044 is 2 pi sqrt(0.027 / 0.264) = 2.00937 s; sigma from omega_0^2
+   inverts it; a sigma, rho or R that is not positive gives no period. */
+static void test_eq12(void **state)
+{
+	(void)state;
+	double T = vv_eq12_period(0.044, 1.0, 0.3);
+	assert_true(fabs(T - 2.00936941) < 1e-7);
+	double w = 2 * M_PI / T;
+	assert_true(fabs(vv_eq12_sigma(w * w, 1.0, 0.3) - 0.044) < 1e-12);
+	assert_true(isnan(vv_eq12_period(0.0, 1.0, 0.3)));
+	assert_true(isnan(vv_eq12_period(0.044, -1.0, 0.3)));
+	assert_true(isnan(vv_eq12_period(0.044, 1.0, NAN)));
+}
+
 static void test_sigma_oscillation(void **state)
 {
 	(void)state;
@@ -922,6 +937,7 @@ static void test_coverage_files(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_eq12),
 		cmocka_unit_test(test_sigma_oscillation),
 		cmocka_unit_test(test_combine),
 		cmocka_unit_test(test_correlated_errors),

@@ -79,6 +79,12 @@ static void provenance(struct json_object *o)
 	data_json_add_num(j, "cores", omp_get_num_procs());
 }
 
+static double item_num(const struct vv_bench *b, const char *key)
+{
+	const struct vv_item *it = vv_get(b, key);
+	return it && it->kind == 0 ? it->v : NAN;
+}
+
 static void write_bench(struct json_object *o, const struct vv_bench *b, const struct vv_table *paper)
 {
 	struct json_object *j = data_json_add_object(o, b->name);
@@ -95,6 +101,10 @@ static void write_bench(struct json_object *o, const struct vv_bench *b, const s
 			char key[96];
 			snprintf(key, sizeof key, "paper_%s", paper->key[e]);
 			data_json_add_num(j, key, atof(paper->val[e]));
+			/* the period the paper's sigma implies by Eq. (12) for this drop */
+			if (strcmp(paper->key[e], "sigma") == 0 && strcmp(b->method, "oscillation") == 0)
+				data_json_add_num(j, "paper_period", vv_eq12_period(atof(paper->val[e]),
+						  item_num(b, "density"), item_num(b, "radius_equivalent")));
 		}
 	for (size_t i = 0; i < b->nit; i++) {
 		const struct vv_item *it = &b->it[i];
@@ -241,6 +251,15 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 	data_json_add_nums(o, "band", (double[]){ vv_table_num(paper, "band", "sigma_min"),
 						 vv_table_num(paper, "band", "sigma_max") }, 2);
 	data_json_add_num(o, "max_over_min_limit", vv_table_num(paper, "band", "max_over_min"));
+	data_json_add_num(o, "ratio", g->reproduction_ratio);
+	data_json_add_bool(o, "ratio_pass", g->ratio_pass);
+	data_json_add_bool(o, "band_pass", g->band_pass);
+	/* each judged sigma against the band, listed or not */
+	x = data_json_add_object(o, "in_band");
+	double lo = vv_table_num(paper, "band", "sigma_min"), hi = vv_table_num(paper, "band", "sigma_max");
+	for (int c = 0; c < nc; c++)
+		if (isfinite(b[c].sigma))
+			data_json_add_bool(x, b[c].name, b[c].sigma >= lo && b[c].sigma <= hi);
 	data_json_add_str(o, "benchmarks", vv_table_get(gate, "reproduction", "benchmarks"));
 	x = data_json_add_object(o, "sigmas");
 	for (int c = 0; c < nc; c++)

@@ -223,6 +223,10 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 /* Pure pieces, unit-tested in tests/test_vv.c. */
 /* Eq. (12) generalised to mode n = 2 in 2D: sigma = rho R^3 (omega^2 + gamma^2) / 6,
    the error propagated from the (uncorrelated) errors of omega and gamma. */
+/* Eq. (12), mode 2 in 2D: sigma from omega_0^2, and the undamped period 2 pi / omega_0
+   of a given sigma (NaN unless sigma, rho and R are positive) */
+double vv_eq12_sigma(double omega0_sq, double rho, double R);
+double vv_eq12_period(double sigma, double rho, double R);
 void vv_sigma_oscillation(double rho, double R, double omega, double err_omega, double gamma,
 			  double err_gamma, double *sigma, double *err);
 /* Largest rise of e above its running minimum (0 for a non-increasing e). */
@@ -260,6 +264,10 @@ struct vv_line {
 #define VV_MAX_LINES 32
 struct vv_gate {
 	int regression_pass, reproduction_pass;
+	/* the reproduction's max/min of the listed sigmas (NaN: none) and whether every
+	   listed sigma lies in the band and that ratio within its limit */
+	double reproduction_ratio;
+	int band_pass, ratio_pass;
 	struct vv_line lines[VV_MAX_LINES];
 	int nlines;
 	/* consistency measured in this subset ([consistency] subsets); the film's stress

@@ -9,13 +9,26 @@
 #include "fit.h"
 #include "vv.h"
 
+/* Eq. (12), mode n = 2 of a 2D drop (docs/model.md, 2D theory): omega_0^2 = n (n^2 - 1)
+   sigma / (rho R^3) = 6 sigma / (rho R^3). The suite's only copy of it. */
+double vv_eq12_sigma(double omega0_sq, double rho, double R)
+{
+	return rho * R * R * R * omega0_sq / 6.0;
+}
+
+double vv_eq12_period(double sigma, double rho, double R)
+{
+	if (!(sigma > 0 && rho > 0 && R > 0))
+		return NAN;
+	return 2.0 * M_PI * sqrt(rho * R * R * R / (6.0 * sigma));
+}
+
 void vv_sigma_oscillation(double rho, double R, double omega, double err_omega, double gamma,
 			  double err_gamma, double *sigma, double *err)
 {
-	/* omega_0^2 = omega_d^2 + gamma^2 (docs/model.md, 2D theory); omega_2^2 = 6 sigma / (rho R^3) */
-	double c = rho * R * R * R / 6.0;
-	*sigma = c * (omega * omega + gamma * gamma);
-	*err = 2.0 * c * hypot(omega * err_omega, gamma * err_gamma);
+	/* omega_0^2 = omega_d^2 + gamma^2 (docs/model.md, 2D theory) */
+	*sigma = vv_eq12_sigma(omega * omega + gamma * gamma, rho, R);
+	*err = 2.0 * vv_eq12_sigma(1.0, rho, R) * hypot(omega * err_omega, gamma * err_gamma);
 }
 
 double vv_max_rise(const double *e, size_t n)

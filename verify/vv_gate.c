@@ -316,8 +316,10 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 	char buf[256];
 	snprintf(buf, sizeof buf, "%s", list);
 	double smin = INFINITY, smax = -INFINITY;
+	int band_ok = 1;
 	for (char *w = strtok(buf, " \t"); w; w = strtok(NULL, " \t")) {
 		const struct vv_bench *x = bench_named(b, nb, w);
+		band_ok &= x && isfinite(x->sigma) && x->sigma >= lo && x->sigma <= hi;
 		char *r = g->nreason < 16 ? g->reasons[g->nreason] : NULL;
 		size_t len = sizeof g->reasons[0];
 		if (!r)
@@ -336,6 +338,9 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 			smax = fmax(smax, x->sigma);
 		}
 	}
+	g->reproduction_ratio = smax >= smin && smin > 0 ? smax / smin : NAN;
+	g->ratio_pass = g->reproduction_ratio <= ratio;
+	g->band_pass = band_ok;
 	if (smax / smin > ratio && g->nreason < 16)
 		snprintf(g->reasons[g->nreason++], sizeof g->reasons[0], "max/min of the sigmas %.3f > %g", smax / smin,
 			 ratio);

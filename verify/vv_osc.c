@@ -93,7 +93,7 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 			per[K] = o.st ? NAN : 2 * M_PI / o.fd.omega;
 			gam[K] = o.st ? NAN : o.fd.gamma;
 			amp[K] = o.st ? NAN : o.fd.A;
-			lit[K] = o.st ? NAN : rho * Rr * Rr * Rr * o.fd.omega * o.fd.omega / 6.0;
+			lit[K] = o.st ? NAN : vv_eq12_sigma(o.fd.omega * o.fd.omega, rho, Rr);
 			edge[K] = oe.sigma;
 			es0[K] = col[3][0] / (2 * M_PI * Rr);
 			es1[K] = col[3][s.n - 1] / (2 * M_PI * Rr);
@@ -126,6 +126,7 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 	double sd_per, sd_gam, sd_edge, g = vv_mean(gam, K, &sd_gam);
 	double P = vv_mean(per, K, &sd_per), se = vv_mean(edge, K, &sd_edge);
 	vv_put(b, "radius_equivalent", R);
+	vv_put(b, "density", rho);
 	vv_put(b, "fit_t0", vc->fit_t0);
 	vv_put(b, "fit_t1", vc->fit_t1);
 	vv_put(b, "period", P);
