@@ -2,7 +2,11 @@
 # Surface-tension V&V suite: one non-recursive Makefile. Its targets, what each makes and
 # what it costs: make help (the '#:' lines near the end of this file).
 
-CC      ?= gcc
+# the compiler: gcc (Debian's, installed by .ci/deps) unless CC is given; make's own
+# default (cc) is not taken
+ifeq ($(origin CC),default)
+CC      := gcc
+endif
 B       := build
 O       := out
 PKGS    := gsl inih mpi
@@ -72,7 +76,9 @@ $(B)/figures/%.o: EXTRA_CFLAGS = $(RENDER_CFLAGS)
 $(B)/render: $(B)/figures/render.o $(B)/figures/render_io.o $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(RENDER_LIBS) $(BUILD_LIBS) $(DATA_LIBS)
 
-$(B)/%.o: %.c $(B)/.deps
+# The package stamp is order-only: it is made before the first compile, and a change
+# of .ci/deps runs the deps step again without rebuilding every object.
+$(B)/%.o: %.c | $(B)/.deps
 	@mkdir -p $(dir $@)
 	$(CC) $(BUILD_CFLAGS) $(EXTRA_CFLAGS) -Isolver -Idata -Iverify -DSRCDIR=\"$(CURDIR)\" -DBUILDDIR=\"$(abspath $(B))\" -c -o $@ $<
 
@@ -266,7 +272,13 @@ bench-scale: $(B)/mpf
 # the subset each case file declares). `build/vv plan` writes the runs as targets into
 # $(B)/runs-<subset>.mk, regenerated when a case or reference file changes; each run
 # depends on a stamp of its resolved parameters, so only what changed is re-run.
-# `make gate-ci` is the same on the CI subset (.ci/run; give it -j2).
+# `make gate-ci` is the same on the CI subset (.ci/run; give it -j2). One make judges one
+# subset, so goals of both kinds in one command are refused (tests/deps_check.sh).
+VV_CI_GOALS   := $(filter gate-ci study-error-bars,$(MAKECMDGOALS))
+VV_FULL_GOALS := $(filter verify verify-%,$(MAKECMDGOALS))
+ifneq ($(and $(VV_CI_GOALS),$(VV_FULL_GOALS)),)
+$(error make $(VV_FULL_GOALS) runs the full subset and $(VV_CI_GOALS) the CI subset: one make judges one subset, run them one after the other)
+endif
 ifneq ($(filter gate-ci,$(MAKECMDGOALS)),)
 VV_SUBSET := ci
 endif
@@ -344,7 +356,7 @@ clean:
 #:                         50 min beyond gate-ci's runs
 #:   make clean            remove build/ and out/
 #: Variables: B=DIR and O=DIR (the build and output folders), RUN='LAUNCHER' (put before every
-#:   solver run, e.g. RUN='srun -n1 -c1 --exclusive'), CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS (added to
+#:   solver run, e.g. RUN='srun -n1 -c1 --exclusive'), CC (default gcc), CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS (added to
 #:   the build's own; CFLAGS replaces the default -O2), FUZZ_TIME, VV_SUBSET (full or ci).
 .PHONY: help
 help:

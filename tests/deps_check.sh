@@ -7,6 +7,8 @@
 # PATH fails (and logs the call) until a stamp exists, and the deps step (DEPS=) only
 # creates that stamp. A Makefile that calls pkg-config when it is parsed, before the
 # deps step, fails here. BUILD_DIR is not used: the check builds in its own folder.
+# Also: the compiler is gcc unless CC says otherwise; a change of .ci/deps reruns only the
+# deps step; goals of two subsets in one make are refused.
 # Prints "ok - ..." / "not ok - ..." per check; exits 1 if any failed. About 3 s.
 src=$(cd "$(dirname "$0")/.." && pwd)
 real=$(command -v pkg-config) || { echo "not ok - no pkg-config on PATH"; exit 1; }
@@ -65,5 +67,21 @@ has "$compile" -I/usr/include/suitesparse -O3 -march=native -DDEPS_CHECK -std=c1
 has "$link" -L/deps/check -fopenmp && ok "LDFLAGS on the command line adds to the link flags" \
 	|| no "LDFLAGS lost: $link"
 [ ! -s "$tmp/early.log" ] || no "pkg-config was called before the deps step (2)"
+# 3. the compiler is gcc unless CC is given (make's default cc is not taken)
+cc1=$(mk -n "$b/solver/kernel.o" -W solver/kernel.c 2>&1 | grep -e "-c -o $b/solver/kernel.o")
+case "$cc1" in gcc\ *) ok "the default compiler is gcc" ;; *) no "the default compiler is not gcc: $cc1" ;; esac
+cc2=$(mk -n "$b/solver/kernel.o" -W solver/kernel.c CC=clang 2>&1 | grep -e "-c -o $b/solver/kernel.o")
+case "$cc2" in clang\ *) ok "CC=clang is used" ;; *) no "CC=clang is not used: $cc2" ;; esac
+# 4. a change of .ci/deps runs the deps step again and rebuilds no object
+redo=$(mk -n -W .ci/deps "$b/render" 2>&1)
+case "$redo" in *"touch $tmp/installed"*) ok "a changed .ci/deps runs the deps step again" ;;
+	*) no "a changed .ci/deps does not run the deps step: $redo" ;; esac
+if echo "$redo" | grep -q -e " -c -o "; then no "a changed .ci/deps rebuilds objects: $(echo "$redo" | grep -c -e ' -c -o ') compiles"
+else ok "a changed .ci/deps rebuilds no object"; fi
+# 5. one make judges one subset: goals of the full and the CI subset together are refused
+both=$(mk -n verify gate-ci 2>&1)
+rc=$?
+[ "$rc" -ne 0 ] && case "$both" in *"one make judges one subset"*) true ;; *) false ;; esac \
+	&& ok "make verify gate-ci is refused with the reason" || no "make verify gate-ci was not refused: $(echo "$both" | tail -n 2)"
 [ "$failed" -eq 0 ] || sed 's/^/# /' "$tmp/build.log" | tail -n 20
 exit $failed

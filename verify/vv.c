@@ -74,7 +74,11 @@ static void provenance(struct json_object *o)
 	struct json_object *j = data_json_add_object(o, "provenance");
 	data_json_add_str(j, "commit", commit);
 	data_json_add_bool(j, "uncommitted_changes", dirty[0] != 0);
+#ifdef __clang__
+	data_json_add_str(j, "compiler", "clang " __clang_version__);
+#else
 	data_json_add_str(j, "compiler", "gcc " __VERSION__);
+#endif
 	data_json_add_str(j, "date", date);
 	data_json_add_num(j, "cores", omp_get_num_procs());
 }
