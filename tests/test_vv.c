@@ -594,6 +594,14 @@ static void test_gate(void **state)
 	assert_false(r.consistency_pass);
 	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 2, &ck, &r, &err), MPF_OK);
 	assert_true(!r.consistency_measured && r.consistency_pass);
+	/* a sigma at or below zero (a rise that did not rise) fails, named, and a ratio of
+	   mixed signs (0.040 / -0.0002 = -200, below the limit) cannot pass it */
+	b[1].sigma = -0.0002;
+	assert_int_equal(vv_gate_apply(gate, paper, "full", b, 2, &ck, &r, &err), MPF_OK);
+	assert_false(r.consistency_pass);
+	assert_true(r.nconsist >= 1 && strstr(r.consist[r.nconsist - 1], "b: sigma -0.0002 is not positive"));
+	assert_false(r.reproduction_pass);
+	b[1].sigma = 0.051;
 	/* the energy route: 0.0650 +- 0.0002 against 0.0652 +- 0.0001, both of infinite dof:
 	   0.0002 within 3 sqrt(5e-8) = 0.00067 passes; 0.0660 does not */
 	assert_int_equal(vv_put(&b[0], "sigma_energy", 0.0650), 0);

@@ -365,10 +365,19 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 				g->consistency_pass = 0;
 				continue;
 			}
+			/* a sigma at or below zero is no surface tension (a rise that did not rise):
+			   it fails the test and stays out of the ratio, whose sign it would flip */
+			if (!(x->sigma > 0)) {
+				if (g->nconsist < 8)
+					snprintf(g->consist[g->nconsist++], sizeof g->consist[0],
+						 "%s: sigma %.4g is not positive", w, x->sigma);
+				g->consistency_pass = 0;
+				continue;
+			}
 			cmin = fmin(cmin, x->sigma);
 			cmax = fmax(cmax, x->sigma);
 		}
-		g->consistency_ratio = cmax / cmin;
+		g->consistency_ratio = cmax >= cmin ? cmax / cmin : NAN;
 		if (!(g->consistency_ratio <= g->consistency_limit))
 			g->consistency_pass = 0;
 		/* the film's surface stress beside them: a stress, not the surface energy */
