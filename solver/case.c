@@ -406,13 +406,13 @@ char *case_read_file(const char *path, char *why, size_t whylen)
 	   (not stat on the name) so that what is checked is what is read */
 	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
 	if (fd < 0) {
-		snprintf(why, whylen, "cannot open case file '%s': %s", path, strerror(errno));
+		snprintf(why, whylen, "cannot open '%s': %s", path, strerror(errno));
 		return NULL;
 	}
 	struct stat sb;
 	char *text = NULL;
 	if (fstat(fd, &sb) != 0) {
-		snprintf(why, whylen, "cannot open case file '%s': %s", path, strerror(errno));
+		snprintf(why, whylen, "cannot open '%s': %s", path, strerror(errno));
 	} else if (!S_ISREG(sb.st_mode)) {
 		snprintf(why, whylen, "'%s' is not a regular file (%s)", path,
 			 S_ISDIR(sb.st_mode) ? "a directory" : S_ISFIFO(sb.st_mode) ? "a FIFO" :

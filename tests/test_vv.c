@@ -486,6 +486,33 @@ static void test_gate_k(void **state)
 	assert_true(isinf(vv_gate_welch(1, INFINITY, 2, INFINITY)));
 }
 
+/* gate.ini, paper.ini and a case's [verify] section are read as the solver reads its case
+   files: a directory or a file past CASE_MAX_BYTES is refused with the reason (before, a
+   directory loaded as an empty table, and a FIFO would have waited for a writer) */
+static void test_table_guards(void **state)
+{
+	(void)state;
+	struct vv_table *t = malloc(sizeof *t);
+	assert_non_null(t);
+	struct mpf_error err = { 0 };
+	assert_int_not_equal(vv_table_load(t, "/tmp", &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "a directory"));
+	char *big = malloc(CASE_MAX_BYTES + 2);
+	assert_non_null(big);
+	memset(big, '#', CASE_MAX_BYTES + 1);
+	big[CASE_MAX_BYTES + 1] = 0;
+	const char *path = tmp_write("big.ini", big);
+	free(big);
+	err = (struct mpf_error){ 0 };
+	assert_int_not_equal(vv_table_load(t, path, &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "larger than"));
+	struct vv_case vc;
+	err = (struct mpf_error){ 0 };
+	assert_int_not_equal(vv_case_load(&vc, "/tmp", "full", &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "a directory"));
+	free(t);
+}
+
 /* Regression: a gate line holds a new draw within k(nu) sqrt(se_rec^2 + se_new^2) of the
    recorded value; a reported line is shown and never fails the gate; an old-form or
    missing line fails; a passing check recorded as "pass" must keep passing; a failing
@@ -946,6 +973,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_eq12),
+		cmocka_unit_test(test_table_guards),
 		cmocka_unit_test(test_sigma_oscillation),
 		cmocka_unit_test(test_combine),
 		cmocka_unit_test(test_correlated_errors),

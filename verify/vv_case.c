@@ -222,16 +222,23 @@ int vv_case_load(struct vv_case *vc, const char *path, const char *subset, struc
 	vc->snapshot_every = vc->c.snapshot_every;
 	struct vctx x = { .vc = vc };
 	unsigned char given[NVKEYS];
+	/* the [verify] section: the file read once, with the solver's guards, and parsed
+	   from that text (twice for the CI subset, whose ci_ keys override) */
+	char why[300];
+	char *text = case_read_file(path, why, sizeof why);
+	if (!text)
+		return mpf_fail(err, MPF_EIO, "%s", why);
 	for (x.pass = 0; x.pass <= (strcmp(subset, "ci") == 0); x.pass++) {
-		int rc = ini_parse(path, vhandler, &x);
-		if (rc == -1)
-			return mpf_fail(err, MPF_EIO, "%s: cannot open", path);
-		if (rc)
+		int rc = ini_parse_string(text, vhandler, &x);
+		if (rc) {
+			free(text);
 			return mpf_fail(err, MPF_EINPUT, "%s:%d: %s", path, rc,
 					x.have_msg ? x.msg : "syntax error");
+		}
 		if (x.pass == 0)
 			memcpy(given, x.given, sizeof given);
 	}
+	free(text);
 	if (!given[0])
 		return mpf_fail(err, MPF_EINPUT, "%s: [verify] needs the key 'method'", path);
 	if (!vv_method_find(vc->method))

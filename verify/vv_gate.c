@@ -53,9 +53,14 @@ static int table_load(struct vv_table *t, const char *path, const char *const *a
 {
 	memset(t, 0, sizeof *t);
 	struct tctx x = { .t = t, .allowed = allowed };
-	int rc = ini_parse(path, thandler, &x);
-	if (rc == -1)
-		return mpf_fail(err, MPF_EIO, "%s: cannot open", path);
+	/* read as the solver reads its case files (a regular file of bounded size, never
+	   waiting on a FIFO), then parsed from the text */
+	char why[300];
+	char *text = case_read_file(path, why, sizeof why);
+	if (!text)
+		return mpf_fail(err, MPF_EIO, "%s", why);
+	int rc = ini_parse_string(text, thandler, &x);
+	free(text);
 	if (rc)
 		return mpf_fail(err, MPF_EINPUT, "%s:%d: %s", path, rc, x.msg[0] ? x.msg : "syntax error");
 	return MPF_OK;
