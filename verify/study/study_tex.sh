@@ -4,11 +4,6 @@
 # verdict per row by docs/model.md's adoption rule (fixed before looking at sigma): no
 # energy growth (rise of E_mech + dissipated below 1% of E_mech(0)), no clustering
 # (dmin >= 0.5 l0); among those the best mutual agreement of the sigma measures.
-awk -F, 'NR == 1 { next }
-  { gsub(/"/, "", $2); v = $1; gsub(/_/, "\\_", v); s = $2; gsub(/_/, "\\_", s)
-    if ($2 ~ /failed/) v = v " (run failed)"
-    ok_e = ($8 < 0.01 && $9 < 0.01) ? "yes" : "no"; ok_c = ($10 >= 0.5 && $11 >= 0.5) ? "yes" : "no"
-    printf "%s & %s & %s & %s & %s & %s & %s & %s/%s & %s/%s \\\\\n", v, $3, $4, $5, $6, $7, ok_e, $10, $11, $8, $9 }' "$1" > /tmp/study_rows.$$
 cat <<TEX
 \\begin{table}[H]\\centering\\footnotesize
 \\caption{Reproduction study: each row a reading or [choice] of docs/model.md (settings in
@@ -21,8 +16,11 @@ either run; dmin in \$l_0\$ (film/drop); rise: largest rise over E\$_\\mathrm{me
 variant & \\multicolumn{2}{c}{film} & \\multicolumn{3}{c}{drop \$P R\$} & budget & dmin & rise\\\\
  & energy & stress & Eq.~(6) & virial & layer & ok & & \\\\\\midrule
 TEX
-cat /tmp/study_rows.$$
-rm -f /tmp/study_rows.$$
+awk -F, 'NR == 1 { next }
+  { gsub(/"/, "", $2); v = $1; gsub(/_/, "\\_", v); s = $2; gsub(/_/, "\\_", s)
+    if ($2 ~ /failed/) v = v " (run failed)"
+    ok_e = ($8 < 0.01 && $9 < 0.01) ? "yes" : "no"; ok_c = ($10 >= 0.5 && $11 >= 0.5) ? "yes" : "no"
+    printf "%s & %s & %s & %s & %s & %s & %s & %s/%s & %s/%s \\\\\n", v, $3, $4, $5, $6, $7, ok_e, $10, $11, $8, $9 }' "$1"
 cat <<TEX
 \\bottomrule\\end{tabular}\\end{table}
 TEX
