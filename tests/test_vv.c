@@ -687,6 +687,12 @@ static void test_gate(void **state)
 	vv_gate_theory(gt, "full", b, 2, &th, &r);
 	assert_true(r.theory_pass && !r.theory_measured);
 	assert_non_null(strstr(r.theory_note, "c: not judged"));
+	/* and then the judge has no case to compute the reference from: still not measured
+	   (make verify-droplet_oscillation used to fail on "not computed") */
+	th.computed = 0;
+	vv_gate_theory(gt, "full", b, 2, &th, &r);
+	assert_true(r.theory_pass && !r.theory_measured);
+	th.computed = 1;
 	vv_gate_theory(gt, "ci", b, 2, &th, &r);
 	assert_true(!r.theory_measured && r.theory_pass);
 	((struct vv_item *)vv_get(&b[0], "sigma_energy"))->v = 0.0650;

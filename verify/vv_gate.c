@@ -466,6 +466,18 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
 	g->theory_note[0] = '\0';
 	if (!g->theory_measured)
 		return;
+	/* none of the listed benchmarks judged here (make verify-droplet_oscillation): the
+	   test is not measured, and the judge had no case to compute the reference from */
+	int any = 0;
+	char lb[256];
+	snprintf(lb, sizeof lb, "%s", list);
+	for (char *w = strtok(lb, " \t"); w; w = strtok(NULL, " \t"))
+		any |= bench_named(b, nb, w) != NULL;
+	if (!any) {
+		g->theory_measured = 0;
+		snprintf(g->theory_note, sizeof g->theory_note, "%s: not judged in this run", list);
+		return;
+	}
 	if (!t || !t->computed || !isfinite(t->energy)) {
 		g->theory_pass = 0;
 		snprintf(g->theory_note, sizeof g->theory_note, "the theory reference was not computed");
