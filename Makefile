@@ -247,8 +247,8 @@ ifneq ($(filter study study-methods,$(MAKECMDGOALS)),)
 -include $(METHODS_MK)
 endif
 .PHONY: study-methods
-$(O)/study/methods.csv: $(O)/study/methods/calibration.csv $(METHODS_ROWS)
-	@sh verify/study/methods.sh collect $(O)/study
+$(O)/study/methods.csv: $(O)/study/methods/calibration.csv $(METHODS_ROWS) $(B)/vv
+	@OMP_NUM_THREADS=1 sh verify/study/methods.sh collect $(B) $(O)/study
 study-methods: $(O)/study/methods.csv
 # the longest serial chains first (amplitude: three runs in turn; the calibration), so
 # that make -j2 fills the other slot with the many short runs

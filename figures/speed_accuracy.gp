@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Speed against accuracy, 6: wall time against the relative error
-# |sigma/sigma_ref - 1| (sigma_ref: the same model's film sigma at the same l0, dt and
-# integrator) of every run that is not a film, one point per setting and scene, markers
-# by model; the paper's setting circled; the Pareto front (the cheapest run for a given
+# |sigma/sigma_th - 1| (sigma_th: the surface stress of the model's reconstructed flat face
+# for the run's parameters, vv methods) of every run of a model with an energy, one point
+# per setting and scene, markers by model; the paper's setting circled; the Pareto front (the cheapest run for a given
 # error) as a staircase. Data: data/speed_accuracy.dat (a block per model),
 # data/speed_pareto.dat, data/speed_paper.dat, data/speed_accuracy.gp.
 load style
@@ -12,7 +12,7 @@ set logscale xy
 set format x '10^{%T}'
 set format y '10^{%T}'
 set xlabel 'wall time [s]'
-set ylabel '|{/Symbol s} / {/Symbol s}_{ref} - 1|'
+set ylabel '|{/Symbol s} / {/Symbol s}_{th} - 1|'
 set key outside right top noenhanced
 array PT[6] = [7, 5, 9, 11, 13, 3]
 cmd = "plot for [i=1:nmodel] file index i-1 using 1:2 with points pt PT[(i-1)%6+1] ps 0.9 lc rgb C[i] title value(sprintf('model%d', i))"

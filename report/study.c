@@ -22,6 +22,7 @@
 struct run {
 	const char *experiment, *scene, *model, *integrator, *status, *cause, *measure, *dir;
 	double l0, dt, res, R, t_fail, sigma, sigma_err, sigma_ref, wall_s, psteps;
+	double err_theory, err_ref;   /* vv methods: |sigma / theory_stress - 1|, |sigma / sigma_ref - 1| */
 	double dmin, nn_spread, energy_rise, mom_drift, com_dev, area_ratio, p_int, p_int_err;
 	double p_eq6;              /* the interior's Eq. (6) pressure: the fluid's own (NaN if absent) */
 	int ok;
@@ -123,6 +124,7 @@ static int load(struct study *st, struct mpf_error *err)
 		r->R = cell(t, i, "R"), r->t_fail = cell(t, i, "t_fail");
 		r->sigma = cell(t, i, "sigma"), r->sigma_err = cell(t, i, "sigma_err");
 		r->sigma_ref = cell(t, i, "sigma_ref"), r->wall_s = cell(t, i, "wall_s");
+		r->err_theory = cell(t, i, "err_theory"), r->err_ref = cell(t, i, "err_ref");
 		r->psteps = cell(t, i, "particle_steps"), r->dmin = cell(t, i, "dmin");
 		r->nn_spread = cell(t, i, "nn_spread"), r->energy_rise = cell(t, i, "energy_rise");
 		r->mom_drift = cell(t, i, "mom_drift"), r->com_dev = cell(t, i, "com_dev");
@@ -1160,8 +1162,8 @@ static void resolution(FILE *f, struct study *st)
 
 struct point {
 	const struct run *r;
-	double wall, err;
-	int nrun, paper;
+	double wall, err, err_ref;
+	int nrun, paper, nref;
 };
 
 static int by_wall(const void *a, const void *b)
@@ -1172,32 +1174,37 @@ static int by_wall(const void *a, const void *b)
 
 static void accuracy(FILE *f, struct study *st)
 {
-	/* one point per (model, l0, dt, integrator, r_es) and scene: the mean wall time and
-	   the mean relative error |sigma/sigma_ref - 1| of its rows (radii, seeds) */
+	/* one point per (model, l0, dt, integrator, r_es) and scene: the mean wall time, the
+	   mean error against the theory reference |sigma/sigma_th - 1| (vv methods' err_theory,
+	   the accuracy axis) and the mean film-relative error err_ref of its rows (radii,
+	   seeds). A model without an energy (csf) has no theory reference and no point. */
 	struct point *pt = calloc(st->n ? st->n : 1, sizeof *pt);
 	if (!pt)
 		return;
 	size_t np = 0;
 	for (size_t i = 0; i < st->n; i++) {
 		const struct run *r = &st->r[i];
-		if (!r->ok || is(r->measure, "film_stress") || !isfinite(r->sigma) || !isfinite(r->sigma_ref) ||
-		    r->sigma_ref == 0 || !(r->wall_s > 0))
+		if (!r->ok || !isfinite(r->err_theory) || !(r->wall_s > 0))
 			continue;
-		double e = fabs(r->sigma / r->sigma_ref - 1);
+		double e = r->err_theory;
 		size_t k = 0;
 		while (k < np && !(is(pt[k].r->model, r->model) && is(pt[k].r->scene, r->scene) &&
 				   is(pt[k].r->integrator, r->integrator) && close_to(pt[k].r->l0, r->l0) &&
 				   close_to(pt[k].r->dt, r->dt) && close_to(pt[k].r->res, r->res)))
 			k++;
 		if (k == np)
-			pt[np++] = (struct point){r, 0, 0, 0, is(r->model, "manybody") && close_to(r->l0, st->l0p) &&
-							     close_to(r->dt, st->dtp) && close_to(r->res, st->resp)};
+			pt[np++] = (struct point){r, 0, 0, 0, 0, is(r->model, "manybody") && close_to(r->l0, st->l0p) &&
+								close_to(r->dt, st->dtp) && close_to(r->res, st->resp), 0};
 		pt[k].wall += r->wall_s;
 		pt[k].err += e;
 		pt[k].nrun++;
+		if (isfinite(r->err_ref))
+			pt[k].err_ref += r->err_ref, pt[k].nref++;
 	}
-	for (size_t k = 0; k < np; k++)
+	for (size_t k = 0; k < np; k++) {
 		pt[k].wall /= pt[k].nrun, pt[k].err /= pt[k].nrun;
+		pt[k].err_ref = pt[k].nref ? pt[k].err_ref / pt[k].nref : NAN;
+	}
 	qsort(pt, np, sizeof *pt, by_wall);
 	int npos = 0;
 	for (size_t k = 0; k < np; k++)
@@ -1209,13 +1216,14 @@ static void accuracy(FILE *f, struct study *st)
 		FILE *pap = open_out(st->c->data, "speed_paper.dat");
 		int nb = 0;
 		if (dat)
-			fputs("# written by report-values from study/methods.csv: rows with measure != film_stress and a\n"
-			      "# finite sigma_ref, a block per model: wall [s]  |sigma/sigma_ref - 1|  scene\n", dat);
+			fputs("# written by report-values from study/methods.csv: rows with a theory reference, a block\n"
+			      "# per model: wall [s]  |sigma/sigma_th - 1|  scene  |sigma/sigma_ref - 1| (film-relative)\n", dat);
 		for (int m = 0; m < st->nmodel && dat && gp; m++) {
 			int any = 0;
 			for (size_t k = 0; k < np; k++)
 				if (is(pt[k].r->model, st->model[m]) && pt[k].err > 0) {
-					fprintf(dat, "%.10g %.10g %s\n", pt[k].wall, pt[k].err, pt[k].r->scene);
+					fprintf(dat, "%.10g %.10g %s %.10g\n", pt[k].wall, pt[k].err, pt[k].r->scene,
+						pt[k].err_ref);
 					any = 1;
 				}
 			if (any) {
@@ -1325,7 +1333,7 @@ static void accuracy(FILE *f, struct study *st)
 
 	macro_begin(f, "AccuracySentence");
 	if (!np)
-		fputs("No run has both a drop's $\\sigma$ and a film reference.", f);
+		fputs("No run has a theory reference (\\texttt{make study-methods} writes it).", f);
 	else {
 		int front = 0, paper_on = -1;
 		double best = INFINITY;
@@ -1352,7 +1360,9 @@ static void accuracy(FILE *f, struct study *st)
 		tex_text(f, pt[lo].r->scene);
 		fputs(" scene at ", f);
 		tex_num(f, pt[lo].wall, 3);
-		fputs("~s.", f);
+		fputs("~s (against its film, ", f);
+		tex_num(f, pt[lo].err_ref, 2);
+		fputs(").", f);
 	}
 	if (sentence[0]) {
 		fputs(" Against the converged $\\sigma$: ", f);

@@ -85,6 +85,13 @@ check "fixture: the capillary limit from rho, l0 and the target" grep -qF '\newc
 check "fixture: Richardson's order is the fixture's 1.5" grep -q 'OrderRows{film & .* & \$1.5\$ & \$0.1\$ \\\\' "$v"
 check "fixture: the kernel conclusion says r_es <= r_e (the paper: r_es > r_e) failed, and how" has "$fail" "1 of 2 runs failed (clustering"
 check "fixture: the cheapest run within 5 % per scene" has "$speed" "cheapest within 5 %" "drop_osc" "drop_rest"
+# the accuracy axis is the theory reference's error (err_theory), csf (none) left out: a
+# film point whose film-relative error (column 4) is 0 sits at its positive theory error
+sa=$F/figures/data/speed_accuracy.dat
+check "fixture: the accuracy axis is the error against the theory reference" grep -q 'sigma/sigma_th - 1' "$sa"
+check "fixture: a film point sits at its err_theory, with err_ref 0 beside it" \
+	awk '$3 == "film" && $4 == 0 && $2 > 0.05 { ok = 1 } END { exit !ok }' "$sa"
+check "fixture: csf, without a theory reference, has no point" sh -c "! grep -q 'csf' '$F/figures/data/speed_accuracy.gp'"
 nfig=0
 for f in fail_bulk fail_area fail_momentum fail_dt fail_kernel speed_resolution speed_accuracy; do
 	if [ -s "$F/figures/$f.pdf" ] && [ -s "$F/figures/$f.png" ]; then nfig=$((nfig + 1)); else echo "# missing $f"; fi

@@ -23,13 +23,18 @@ tm,3.0e-2,0.125,0.002,2.4e-2,0.0995,0.0015,0.1,0.001
 csf,nan,nan,nan,0.1,nan,nan,0.1,0.001
 EOF2
 
-awk -v note="$note" 'function row(e, sc, m, ig, l0, dt, res, R, st, cause, tf, s, se, me, sr, w, ps, dmin, nn, er, md, cd, ar, p, pe, dir) {
-		printf "%s,%s,%s,%s,%g,%g,%g,%s,%g,1,%s,%s,%s,%.6g,%.3g,%s,%.6g,0.001,%.4g,%.4g,%g,%g,%g,%.3g,%.3g,%g,%s,%s,%s\n",
-			e, sc, m, ig, l0, dt, res, R, strength[m], st, cause, tf, s, se, me, sr, w, ps, dmin, nn, er, md, cd, ar, p, pe, dir
+awk -v note="$note" 'function ab(x) { return x < 0 ? -x : x }
+	function row(e, sc, m, ig, l0, dt, res, R, st, cause, tf, s, se, me, sr, w, ps, dmin, nn, er, md, cd, ar, p, pe, dir,   et, ef) {
+		# the theory reference (invented per model; none for csf) and the two errors
+		et = (st == "ok" && ts[m] > 0) ? sprintf("%.6g", ab(s / ts[m] - 1)) : "nan"
+		ef = (st == "ok" && sr > 0) ? sprintf("%.6g", ab(s / sr - 1)) : "nan"
+		printf "%s,%s,%s,%s,%g,%g,%g,%s,%g,1,%s,%s,%s,%.6g,%.3g,%s,%.6g,0.001,%.4g,%.4g,%g,%g,%g,%.3g,%.3g,%g,%s,%s,%s,%s,%s,%s,%s,%s\n",
+			e, sc, m, ig, l0, dt, res, R, strength[m], st, cause, tf, s, se, me, sr, w, ps, dmin, nn, er, md, cd, ar, p, pe,
+			(ts[m] > 0 ? ts[m] : "nan"), (ts[m] > 0 ? 0.005 : "nan"), (ts[m] > 0 ? 0.8 * ts[m] : "nan"), et, ef, dir
 	}
 	BEGIN {
 		print note
-		print "experiment,scene,model,integrator,l0,dt,res,R,strength,seed,status,cause,t_fail,sigma,sigma_err,measure,sigma_ref,sigma_ref_err,wall_s,particle_steps,dmin,nn_spread,energy_rise,mom_drift,com_dev,area_ratio,p_int,p_int_err,dir"
+		print "experiment,scene,model,integrator,l0,dt,res,R,strength,seed,status,cause,t_fail,sigma,sigma_err,measure,sigma_ref,sigma_ref_err,wall_s,particle_steps,dmin,nn_spread,energy_rise,mom_drift,com_dev,area_ratio,p_int,p_int_err,theory_stress,theory_stress_se,theory_energy,err_theory,err_ref,dir"
 		split("manybody pairwise tm csf", M, " ")
 		strength["manybody"] = 1; strength["pairwise"] = 2.5e-3; strength["tm"] = 2.4e-2; strength["csf"] = 0.1
 		# invented per-model traits: film sigma, bulk pressure (intercept), shrinkage,
@@ -40,6 +45,7 @@ awk -v note="$note" 'function row(e, sc, m, ig, l0, dt, res, R, st, cause, tf, s
 		ar["manybody"] = 0.995; ar["pairwise"] = 0.93; ar["tm"] = 0.86; ar["csf"] = 0.98
 		md["manybody"] = 2e-13; md["pairwise"] = 3e-13; md["tm"] = 4e-6; md["csf"] = 6e-3
 		cf["manybody"] = 1; cf["pairwise"] = 0.6; cf["tm"] = 0.7; cf["csf"] = 1.4
+		ts["manybody"] = 0.09; ts["pairwise"] = 0.092; ts["tm"] = 0.095; ts["csf"] = 0
 		for (k = 1; k <= 4; k++) {
 			m = M[k]
 			row("calibration", "film", m, "symplectic", 0.01, 0.001, 0.032, "nan", "ok", "none", "nan",

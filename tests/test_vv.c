@@ -486,6 +486,88 @@ static void test_gate_k(void **state)
 	assert_true(isinf(vv_gate_welch(1, INFINITY, 2, INFINITY)));
 }
 
+/* vv methods on a small fixture of row.csv files: the realisations' relative scatter of a
+   (model, scene) from its seed pairs joins each row's error, the film of the same model,
+   integrator, l0 and r_es is the reference, Table 1's l0 = 0.01 many-body runs repeat as
+   resolution rows, and a run folder with a case.txt gets the theory reference of its case
+   (none for CSF). The expected numbers are the shell collect's on the same rows. A row
+   with a field missing is an error naming the file and line. */
+static void mk(const char *rel)
+{
+	char cmd[512];
+	snprintf(cmd, sizeof cmd, "mkdir -p %s/%s", tmp_dir(), rel);
+	assert_int_equal(system(cmd), 0);
+}
+
+static void test_methods_collect(void **state)
+{
+	(void)state;
+	const char *out_rel = "mstudy";
+	mk("mstudy/methods/calibration/manybody_s1");
+	mk("mstudy/methods/bulk_a");
+	mk("mstudy/methods/bulk_b");
+	mk("mstudy/methods/bulk_csf");
+	tmp_write("mstudy/methods/calibration/row.csv",
+		  "calibration,film,manybody,full_implicit,0.01,0.001,0.032,nan,0.01,1,film_stress,ok,none,nan,0.0752,0.0021,65.1,3600000,0.74,0.05,0.001,1e-13,0.01,nan,0.001,0.0001,0.002,0.0002,methods/calibration/manybody_s1\n"
+		  "calibration,film,manybody,full_implicit,0.01,0.001,0.032,nan,0.01,2,film_stress,ok,none,nan,0.0851,0.0019,64.2,3600000,0.73,0.05,0.001,1e-13,0.01,nan,0.001,0.0001,0.002,0.0002,methods/calibration/manybody_s2\n");
+	tmp_write("mstudy/methods/bulk_a/row.csv",
+		  "bulk,drop_rest,manybody,full_implicit,0.01,0.001,0.032,0.2,0.01,1,laplace,ok,none,nan,0.101,0.002,50,3700000,0.7,0.05,0.001,1e-13,0.01,0.99,0.5,0.01,0.9,0.02,methods/bulk_a\n");
+	tmp_write("mstudy/methods/bulk_b/row.csv",
+		  "bulk,drop_rest,manybody,full_implicit,0.01,0.001,0.032,0.2,0.01,2,laplace,ok,none,nan,0.109,0.002,51,3700000,0.7,0.05,0.001,1e-13,0.01,0.99,0.54,0.01,0.95,0.02,methods/bulk_b\n");
+	tmp_write("mstudy/methods/bulk_csf/row.csv",
+		  "bulk,drop_rest,csf,symplectic,0.01,0.001,0.032,0.1,0.14,1,laplace,ok,none,nan,0.071,0.004,9,900000,0.7,0.05,0.001,1e-13,0.01,0.99,0.7,0.04,0.8,0.03,methods/bulk_csf\n");
+	tmp_write("mstudy/methods/calibration/manybody_s1/case.txt", TABLE1 "fluid_disk = 0 0 0.05\nt_end = 1\n");
+	tmp_write("mstudy/methods/bulk_csf/case.txt",
+		  TABLE1 "fluid_disk = 0 0 0.05\nt_end = 1\nsurface_model = csf\ncsf_sigma = 0.14\n");
+	char out[300];
+	snprintf(out, sizeof out, "%s/%s", tmp_dir(), out_rel);
+	size_t n = 0;
+	struct mpf_error err = { 0 };
+	assert_int_equal(vv_methods_collect(out, 2, &n, &err), MPF_OK);
+	assert_int_equal(n, 7);   /* five rows, the calibration film of seed 1 and bulk_a again as resolution */
+	char path[400];
+	snprintf(path, sizeof path, "%s/methods.csv", out);
+	struct data_text t;
+	assert_int_equal(data_text_read(path, &t, &err), MPF_OK);
+	int cd = data_text_col(&t, "dir"), ce = data_text_col(&t, "experiment"), cr = data_text_col(&t, "sigma_ref"),
+	    cre = data_text_col(&t, "sigma_ref_err"), cs = data_text_col(&t, "sigma_err"), cl = data_text_col(&t, "real_sd_rel"),
+	    cts = data_text_col(&t, "theory_stress"), cet = data_text_col(&t, "err_theory"), cef = data_text_col(&t, "err_ref");
+	assert_true(cd >= 0 && ce >= 0 && cr >= 0 && cre >= 0 && cs >= 0 && cl >= 0 && cts >= 0 && cet >= 0 && cef >= 0);
+	int seen = 0, res = 0;
+	for (size_t i = 0; i < t.n; i++) {
+		const char *d = data_text_get(&t, i, cd);
+		res += !strcmp(data_text_get(&t, i, ce), "resolution");
+		if (!strcmp(d, "methods/bulk_a") && strcmp(data_text_get(&t, i, ce), "resolution")) {
+			/* rel = sqrt(var / mean^2) of 0.101 and 0.109; err = sqrt(0.002^2 + (rel 0.101)^2) */
+			assert_true(fabs(data_text_num(&t, i, cl) - 0.0538748) < 1e-7);
+			assert_true(fabs(data_text_num(&t, i, cs) - 0.00579727) < 1e-8);
+			/* the two calibration films: mean 0.08015, sqrt(max(sd^2, mean err^2) / 2) */
+			assert_true(fabs(data_text_num(&t, i, cr) - 0.08015) < 1e-9);
+			assert_true(fabs(data_text_num(&t, i, cre) - 0.00515761) < 1e-8);
+			assert_true(fabs(data_text_num(&t, i, cef) - fabs(0.101 / 0.08015 - 1)) < 1e-5);
+			assert_true(isnan(data_text_num(&t, i, cts)));   /* no case.txt in its folder */
+			seen |= 1;
+		}
+		if (!strcmp(d, "methods/calibration/manybody_s1")) {
+			double ts = data_text_num(&t, i, cts);
+			assert_true(ts > 0.05 && ts < 0.12);   /* the face's stress, 0.0757 in docs/theory.md */
+			assert_true(fabs(data_text_num(&t, i, cet) - fabs(0.0752 / ts - 1)) < 1e-4);
+			seen |= 2;
+		}
+		if (!strcmp(d, "methods/bulk_csf")) {
+			assert_true(isnan(data_text_num(&t, i, cts)) && isnan(data_text_num(&t, i, cet)));
+			seen |= 4;
+		}
+	}
+	assert_int_equal(seen, 7);
+	assert_int_equal(res, 2);
+	data_text_free(&t);
+	/* a row with a field missing */
+	tmp_write("mstudy/methods/bulk_b/row.csv", "bulk,drop_rest,manybody\n");
+	assert_int_not_equal(vv_methods_collect(out, 0, &n, &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "bulk_b/row.csv:1"));
+}
+
 /* gate.ini, paper.ini and a case's [verify] section are read as the solver reads its case
    files: a directory or a file past CASE_MAX_BYTES is refused with the reason (before, a
    directory loaded as an empty table, and a FIFO would have waited for a writer) */
@@ -980,6 +1062,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_eq12),
 		cmocka_unit_test(test_table_guards),
+		cmocka_unit_test(test_methods_collect),
 		cmocka_unit_test(test_sigma_oscillation),
 		cmocka_unit_test(test_combine),
 		cmocka_unit_test(test_correlated_errors),

@@ -26,6 +26,7 @@ static void usage(FILE *f)
 		"       vv row RUN_DIR [--measure film|laplace|period|none] [--window W] [--fit T0 T1]\n"
 		"                [--uref U] [--esigma S] | vv row --header\n"
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
+		"       vv methods OUT [--starts N | --no-theory]\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark.\n"
@@ -48,6 +49,12 @@ static void usage(FILE *f)
 		"       errors of K realisations a set (verify/vv_coverage.c); the pooled ratio, over every\n"
 		"       estimate, must lie within a factor %g either way. A CSV table to stdout\n"
 		"       (and to FILE with --out), the verdict to stderr; exit 1 when it fails.\n"
+		"methods  the methods study's rows (OUT/methods/*/row.csv) into OUT/methods.csv: each row's\n"
+		"       error with the realisations' scatter, the film reference sigma_ref and err_ref,\n"
+		"       and the theory reference of the run's own case (the reconstructed face's surface\n"
+		"       stress and energy, solver/theory.c, from N starts of the minimiser, default 6)\n"
+		"       with err_theory = |sigma / stress - 1| (verify/vv_methods.c); --no-theory leaves\n"
+		"       those columns nan.\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
@@ -469,9 +476,42 @@ int main(int argc, char **argv)
 		return row_main(argc, argv);
 	if (!strcmp(argv[1], "coverage"))
 		return coverage_main(argc, argv);
+	if (!strcmp(argv[1], "methods")) {
+		int starts = 6;
+		const char *dir = NULL;
+		for (int i = 2; i < argc; i++)
+			if (!strcmp(argv[i], "--no-theory"))
+				starts = 0;
+			else if (!strcmp(argv[i], "--starts") && i + 1 < argc) {
+				char *end;
+				long v = strtol(argv[++i], &end, 10);
+				if (*end || v < 2 || v > 64) {
+					fprintf(stderr, "vv methods: --starts '%s': expected 2 to 64\n", argv[i]);
+					return 2;
+				}
+				starts = (int)v;
+			} else if (argv[i][0] != '-' && !dir)
+				dir = argv[i];
+			else {
+				fprintf(stderr, "vv methods: bad option '%s' (see vv --help)\n", argv[i]);
+				return 2;
+			}
+		if (!dir) {
+			fprintf(stderr, "vv methods: which folder? (vv methods OUT)\n");
+			return 2;
+		}
+		size_t rows = 0;
+		struct mpf_error err = { 0 };
+		if (vv_methods_collect(dir, starts, &rows, &err)) {
+			fprintf(stderr, "%s\n", err.msg);
+			return 2;
+		}
+		fprintf(stderr, "methods: %s/methods.csv (%zu rows)\n", dir, rows);
+		return 0;
+	}
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row or coverage)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage or methods)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";

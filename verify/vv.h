@@ -351,6 +351,11 @@ struct vv_row_opts {
 	double esigma;                 /* energy: the sigma of the scene's reference energy (0: E(0)) */
 };
 extern const char vv_row_header[];
+/* vv methods: OUT/methods/<run>/row.csv into OUT/methods.csv (verify/vv_methods.c), the
+   theory reference from `starts` starts of the minimiser (below 2: none, the columns NaN);
+   the rows written in *nrows */
+extern const char vv_methods_header[];
+int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err);
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
 
 /* --- are the errors of record right? (vv_coverage.c) --- */

@@ -7,7 +7,8 @@
 #   methods.sh mk BUILD OUT              a makefile fragment: one target per plan line
 #   methods.sh calibrate BUILD OUT       the comparison models' strengths -> OUT/calibration.csv
 #   methods.sh run NAME BUILD OUT        one plan line -> OUT/NAME/row.csv (experiment dt: the sweep)
-#   methods.sh collect OUT               OUT/methods.csv (rows, sigma_ref joined) and a summary
+#   methods.sh collect BUILD OUT         OUT/methods.csv (vv methods: the rows with their errors,
+#                                        the film reference and the theory reference)
 # OUT is normally out/study; run folders go to OUT/methods/. RUN (environment, e.g.
 # "srun -n1"): a launcher put before each solver run.
 #
@@ -24,7 +25,6 @@
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 plan=$here/methods/methods.plan
-HEADER="experiment,scene,model,integrator,l0,dt,res,R,strength,seed,status,cause,t_fail,sigma,sigma_err,measure,sigma_ref,sigma_ref_err,wall_s,particle_steps,dmin,nn_spread,energy_rise,mom_drift,com_dev,area_ratio,p_int,p_int_err,p_eq6,p_eq6_err,sigma_err_within,real_sd_rel,dir"
 DT_SWEEP="0.00025 0.0005 0.001 0.002 0.004 0.008 0.016 0.032"
 # the run protocol's version (the stamps hold it): change it with anything in mpf_run,
 # row, calibrate or the dt sweep that changes what a run does or writes
@@ -199,57 +199,11 @@ run)
 	mv "$O/$n.rows.tmp" "$O/$n/row.csv"
 	;;
 collect)
-	O=$2
+	B=$2 O=$3
 	cp "$O/methods/calibration.csv" "$O/calibration.csv"
-	# rows: measure is field 11, the vv row cells 12-28 (sigma 15, its error 16), dir 29.
-	# 1. The scatter between realisations: rows that differ only in the seed (the
-	#    calibration's film pairs, the _s2 replicas) give per (model, scene) the relative
-	#    sd of sigma, rel = sqrt(mean over pairs of s^2 / mean^2). Every row of that model
-	#    and scene gets sigma_err = sqrt(within^2 + (rel sigma)^2): one realisation's
-	#    error, the realisations included (with two per pair, rel is itself uncertain by
-	#    about 70%). The within-run error is kept as sigma_err_within, rel as real_sd_rel.
-	# 2. sigma_ref: the film of the same model, integrator, l0 and res (the same dt if
-	#    there is one, else the calibration's, at the paper's dt), its error combined as
-	#    vv_combine does over its realisations.
-	# 3. The l0 = 0.01 runs of the other experiments are repeated as resolution rows.
-	cat "$O"/methods/*/row.csv 2>/dev/null | awk -F, -v H="$HEADER" '
-	function se(s, q, e, n,   m, sd2, w) { # as vv_combine: sqrt(max(sd^2, rms err^2) / n)
-	  m = s / n; sd2 = n > 1 ? (q - n * m * m) / (n - 1) : 0; w = e / n; return sqrt((sd2 > w ? sd2 : w) / n) }
-	{ r[NR] = $0; n = NR
-	  if ($12 == "ok" && $15 != "nan" && $15 != "") {
-	    g = $1 SUBSEP $2 SUBSEP $3 SUBSEP $4 SUBSEP $5 SUBSEP $6 SUBSEP $7 SUBSEP $8
-	    gs[g] += $15; gq[g] += $15 * $15; gn[g]++; gm[g] = $3 SUBSEP $2 } }
-	END {
-	  for (g in gn) if (gn[g] > 1) {
-	    m = gs[g] / gn[g]; v = (gq[g] - gn[g] * m * m) / (gn[g] - 1)
-	    if (m != 0) { rs[gm[g]] += (v > 0 ? v : 0) / (m * m); rn[gm[g]]++ } }
-	  for (k in rn) rel[k] = sqrt(rs[k] / rn[k])
-	  for (i = 1; i <= n; i++) {
-	    split(r[i], c, ","); k = c[3] SUBSEP c[2]
-	    within[i] = c[16]; rl[i] = (k in rel) ? rel[k] : "nan"; err[i] = c[16]
-	    if ((k in rel) && c[15] != "nan" && c[16] != "nan") err[i] = sqrt(c[16] * c[16] + (rel[k] * c[15])^2)
-	    if (c[2] == "film" && c[12] == "ok" && c[15] != "nan") {
-	      f = c[3] SUBSEP c[4] SUBSEP c[5] SUBSEP c[7]; fd = f SUBSEP c[6]
-	      fs[fd] += c[15]; fq[fd] += c[15] * c[15]; fe[fd] += err[i] * err[i]; fn[fd]++
-	      if (c[1] == "calibration") { cs[f] += c[15]; cq[f] += c[15] * c[15]; ce[f] += err[i] * err[i]; cn[f]++ } } }
-	  print H
-	  for (i = 1; i <= n; i++) {
-	    split(r[i], c, ","); f = c[3] SUBSEP c[4] SUBSEP c[5] SUBSEP c[7]; fd = f SUBSEP c[6]
-	    ref = "nan"; rerr = "nan"
-	    if (fd in fn) { ref = fs[fd] / fn[fd]; rerr = se(fs[fd], fq[fd], fe[fd], fn[fd]) }
-	    else if (f in cn) { ref = cs[f] / cn[f]; rerr = se(cs[f], cq[f], ce[f], cn[f]) }
-	    line = c[1] "," c[2] "," c[3] "," c[4] "," c[5] "," c[6] "," c[7] "," c[8] "," c[9] "," c[10] "," \
-	      c[12] "," c[13] "," c[14] "," c[15] "," err[i] "," c[11] "," ref "," rerr
-	    for (j = 17; j <= 28; j++) line = line "," c[j]
-	    line = line "," within[i] "," rl[i] "," c[29]
-	    print line
-	    if (c[5] == 0.01 && c[3] == "manybody" && c[4] == "full_implicit" && c[7] == 0.032 && c[10] == 1 && \
-	        ((c[1] == "calibration" && c[2] == "film") || (c[1] == "bulk" && c[8] == 0.2) || (c[1] == "momentum" && c[2] == "drop_osc"))) {
-	      sub(/^[a-z]*,/, "resolution,", line); print line }
-	  }
-	}' > "$O/methods.csv.tmp"
-	mv "$O/methods.csv.tmp" "$O/methods.csv"
-	echo "methods: $O/methods.csv ($(($(wc -l < "$O/methods.csv") - 1)) rows)" >&2
+	# the rows, their errors with the realisations' scatter, the film reference and the
+	# theory reference of each run's case: verify/vv_methods.c
+	"$B/vv" methods "$O"
 	;;
 *)
 	echo "usage: methods.sh mk|calibrate|run|collect ... (see its header)" >&2

@@ -1,0 +1,365 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* vv methods OUT: the methods study's rows (OUT/methods/<run>/row.csv, one line per solver
+   run from verify/study/methods.sh run: the plan's fields, the measure, the cells of
+   `vv row`, the run folder) collected into OUT/methods.csv, with
+   1. the scatter between realisations: the rows that differ only in the seed (the
+      calibration's film pairs, the _s2 replicas) give per (model, scene) the relative sd
+      of sigma, rel = sqrt(mean over groups of s^2 / mean^2); every row of that model and
+      scene gets sigma_err = sqrt(within^2 + (rel sigma)^2), one realisation's error with
+      the realisations included (with two per group, rel is itself uncertain by about
+      70%); the within-run error stays as sigma_err_within, rel as real_sd_rel;
+   2. sigma_ref: the film of the same model, integrator, l0 and r_es (the same dt if there
+      is one, else the calibration's, at the paper's dt), combined over its realisations as
+      vv_combine does: sqrt(max(sd^2, mean err^2) / n); err_ref = |sigma / sigma_ref - 1|,
+      a consistency measure (the film's stress scatters between realisations);
+   3. the theory reference: the reconstructed face of the run's own case, the minimum of
+      E_s + E_P over every particle position from `starts` random starts (6 by default, as
+      the judge's reference, gate.ini [theory]; solver/theory.c), its surface stress
+      theory_stress with the starts' standard error theory_stress_se, its energy
+      theory_energy, and err_theory = |sigma / theory_stress - 1|, the accuracy axis of the
+      speed-against-accuracy chart (every measure of the study is a stress route). The
+      stress is a draw between nearby minima, known to about 6% from six starts, against
+      the 17 to 29% by which the many-body film's stress scatters between realisations.
+      None for CSF, which has no energy, and for a run whose folder holds no case.txt;
+   4. the l0 = 0.01 runs of the other experiments repeated as resolution rows.
+   The same rules as the shell collect they replace, which they reproduce cell for cell
+   but for the added columns. */
+#include <glob.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "output.h"
+#include "theory.h"
+#include "vv.h"
+
+#define NF 29              /* fields of a row.csv line */
+#define MAX_KEYS 512
+
+
+const char vv_methods_header[] =
+	"experiment,scene,model,integrator,l0,dt,res,R,strength,seed,status,cause,t_fail,sigma,sigma_err,"
+	"measure,sigma_ref,sigma_ref_err,wall_s,particle_steps,dmin,nn_spread,energy_rise,mom_drift,com_dev,"
+	"area_ratio,p_int,p_int_err,p_eq6,p_eq6_err,sigma_err_within,real_sd_rel,theory_stress,theory_stress_se,"
+	"theory_energy,err_theory,err_ref,dir";
+
+struct mrow {
+	char *line;          /* the fields, NUL-separated */
+	const char *f[NF];   /* f[0] .. f[28]: the 1-based fields 1 .. 29 */
+	double err, th_stress, th_stress_se, th_energy;
+	const char *err_text; /* sigma_err as written when not recomputed */
+};
+
+/* sums over a group: value, square, error square, count */
+struct acc {
+	char key[256];
+	double s, q, e;
+	int n;
+};
+
+static struct acc *acc_find(struct acc *a, int *na, const char *key)
+{
+	for (int i = 0; i < *na; i++)
+		if (!strcmp(a[i].key, key))
+			return &a[i];
+	if (*na == MAX_KEYS)
+		return NULL;
+	struct acc *x = &a[(*na)++];
+	memset(x, 0, sizeof *x);
+	snprintf(x->key, sizeof x->key, "%s", key);
+	return x;
+}
+
+static const struct acc *acc_get(const struct acc *a, int na, const char *key)
+{
+	for (int i = 0; i < na; i++)
+		if (!strcmp(a[i].key, key))
+			return &a[i];
+	return NULL;
+}
+
+/* a cell as a number: NaN for "nan", "" or text */
+static double num(const char *s)
+{
+	char *end;
+	double v = strtod(s, &end);
+	return end != s && *end == '\0' ? v : NAN;
+}
+
+/* vv_combine's standard error of the mean over n values: sqrt(max(sd^2, mean err^2) / n) */
+static double comb_se(const struct acc *x)
+{
+	double m = x->s / x->n, sd2 = x->n > 1 ? (x->q - x->n * m * m) / (x->n - 1) : 0, w = x->e / x->n;
+	return sqrt((sd2 > w ? sd2 : w) / x->n);
+}
+
+/* the relaxed (10) face of a run's case, cached by the parameters it depends on */
+struct th_cache {
+	char key[512];
+	double stress, stress_se, energy;
+};
+
+static void theory_of(const char *out, const char *dir, int starts, struct th_cache *tc, int *ntc, double *stress,
+		      double *stress_se, double *energy)
+{
+	*stress = *stress_se = *energy = NAN;
+	char path[4200];
+	snprintf(path, sizeof path, "%s/%s/case.txt", out, dir);
+	struct case_params c;
+	struct mpf_error err = { 0 };
+	case_defaults(&c);
+	if (access(path, F_OK) != 0)
+		return;   /* mpf refused the run's case: no folder to read (the row says so) */
+	if (case_load(&c, path, NULL, 0, &err)) {
+		fprintf(stderr, "vv methods: no theory reference: %s\n", err.msg);
+		return;
+	}
+	if (!strcmp(c.surface_model, "csf") || !strcmp(c.surface_model, "none"))
+		return;
+	char key[512];
+	snprintf(key, sizeof key, "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %d %d %d", c.surface_model,
+		 c.a, c.pair_strength, c.l0, c.re, c.res, c.kappa, c.table1_kappa, c.reading, c.ns0_self, c.ps_clip,
+		 c.strain_clip, c.normalisation);
+	for (int i = 0; i < *ntc; i++)
+		if (!strcmp(tc[i].key, key)) {
+			*stress = tc[i].stress;
+			*stress_se = tc[i].stress_se;
+			*energy = tc[i].energy;
+			return;
+		}
+	struct theory_relax_opts o;
+	theory_relax_defaults(&o, THEORY_RELAX_FREE);
+	o.starts = starts;
+	struct theory_face_result fr;
+	fprintf(stderr, "vv methods: theory of %s (%s, l0 %g, r_es %g; %d starts) ...\n", dir, c.surface_model, c.l0,
+		c.res, o.starts);
+	if (theory_relaxed(&c, &o, &fr, &err)) {
+		fprintf(stderr, "vv methods: %s: theory: %s\n", path, err.msg);
+	} else {
+		*stress = fr.stress;
+		*stress_se = fr.stress_sd / sqrt((double)fr.starts);
+		*energy = fr.gamma;
+	}
+	if (*ntc < MAX_KEYS) {
+		snprintf(tc[*ntc].key, sizeof tc[*ntc].key, "%s", key);
+		tc[*ntc].stress = *stress;
+		tc[*ntc].stress_se = *stress_se;
+		tc[(*ntc)++].energy = *energy;
+	}
+}
+
+/* a number as the shell collect printed it (awk's %.6g), "nan" when missing */
+static void put(FILE *f, double v)
+{
+	if (isfinite(v))
+		fprintf(f, ",%.6g", v);
+	else
+		fputs(",nan", f);
+}
+
+static void write_row(FILE *f, const struct mrow *r, const char *experiment, double rel, double ref, double rerr)
+{
+	fputs(experiment, f);
+	for (int k = 1; k < 10; k++)
+		fprintf(f, ",%s", r->f[k]);
+	fprintf(f, ",%s,%s,%s,%s", r->f[11], r->f[12], r->f[13], r->f[14]);
+	if (r->err_text)
+		fprintf(f, ",%s", r->err_text);
+	else
+		put(f, r->err);
+	fprintf(f, ",%s", r->f[10]);
+	put(f, ref);
+	put(f, rerr);
+	for (int k = 16; k < 28; k++)
+		fprintf(f, ",%s", r->f[k]);
+	fprintf(f, ",%s", r->f[15]);
+	put(f, rel);
+	double s = num(r->f[14]);
+	put(f, r->th_stress);
+	put(f, r->th_stress_se);
+	put(f, r->th_energy);
+	put(f, r->th_stress > 0 ? fabs(s / r->th_stress - 1) : NAN);
+	put(f, ref != 0 ? fabs(s / ref - 1) : NAN);
+	fprintf(f, ",%s\n", r->f[28]);
+}
+
+int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err)
+{
+	char pat[4200];
+	snprintf(pat, sizeof pat, "%s/methods/*/row.csv", out);
+	glob_t g;
+	int gr = glob(pat, 0, NULL, &g);
+	if (gr == GLOB_NOMATCH)
+		g.gl_pathc = 0;
+	else if (gr)
+		return mpf_fail(err, MPF_EIO, "vv methods: cannot list %s", pat);
+	size_t cap = 64, n = 0;
+	struct mrow *r = malloc(cap * sizeof *r);
+	struct acc *grp = calloc(MAX_KEYS, sizeof *grp), *rs = calloc(MAX_KEYS, sizeof *rs),
+		   *film = calloc(MAX_KEYS, sizeof *film), *cal = calloc(MAX_KEYS, sizeof *cal);
+	struct th_cache *tc = calloc(MAX_KEYS, sizeof *tc);
+	int ng = 0, nrs = 0, nfilm = 0, ncal = 0, ntc = 0, st = MPF_OK;
+	if (!r || !grp || !rs || !film || !cal || !tc) {
+		st = mpf_fail(err, MPF_ENOMEM, "vv methods: out of memory");
+		goto done;
+	}
+	for (size_t p = 0; p < g.gl_pathc && !st; p++) {
+		char why[300];
+		char *text = case_read_file(g.gl_pathv[p], why, sizeof why);
+		if (!text) {
+			st = mpf_fail(err, MPF_EIO, "vv methods: %s", why);
+			break;
+		}
+		int lineno = 0;
+		for (char *save = NULL, *ln = strtok_r(text, "\n", &save); ln; ln = strtok_r(NULL, "\n", &save)) {
+			lineno++;
+			if (!*ln)
+				continue;
+			if (n == cap) {
+				struct mrow *t = realloc(r, 2 * cap * sizeof *r);
+				if (!t) {
+					st = mpf_fail(err, MPF_ENOMEM, "vv methods: out of memory");
+					break;
+				}
+				r = t;
+				cap *= 2;
+			}
+			struct mrow *x = &r[n];
+			memset(x, 0, sizeof *x);
+			if (!(x->line = strdup(ln))) {
+				st = mpf_fail(err, MPF_ENOMEM, "vv methods: out of memory");
+				break;
+			}
+			int k = 0;
+			for (char *c = x->line; k < NF; k++) {
+				x->f[k] = c;
+				char *e = strchr(c, ',');
+				if (!e) {
+					k++;
+					break;
+				}
+				*e = '\0';
+				c = e + 1;
+			}
+			if (k != NF || strchr(x->f[NF - 1], ',')) {
+				free(x->line);
+				st = mpf_fail(err, MPF_EINPUT, "%s:%d: %d fields, expected %d", g.gl_pathv[p], lineno, k, NF);
+				break;
+			}
+			n++;
+		}
+		free(text);
+	}
+	if (st)
+		goto done;
+	/* 1. the scatter between realisations, per (model, scene) */
+	char key[512];
+	for (size_t i = 0; i < n; i++) {
+		const char *const *f = r[i].f;
+		double s = num(f[14]);
+		if (strcmp(f[11], "ok") || !isfinite(s))
+			continue;
+		snprintf(key, sizeof key, "%s|%s|%s|%s|%s|%s|%s|%s\x1f%s|%s", f[0], f[1], f[2], f[3], f[4], f[5], f[6],
+			 f[7], f[2], f[1]);
+		struct acc *a = acc_find(grp, &ng, key);
+		if (a)
+			a->s += s, a->q += s * s, a->n++;
+	}
+	for (int i = 0; i < ng; i++) {
+		if (grp[i].n < 2)
+			continue;
+		double m = grp[i].s / grp[i].n, v = (grp[i].q - grp[i].n * m * m) / (grp[i].n - 1);
+		if (m == 0)
+			continue;
+		struct acc *a = acc_find(rs, &nrs, strchr(grp[i].key, '\x1f') + 1);
+		if (a)
+			a->s += (v > 0 ? v : 0) / (m * m), a->n++;
+	}
+	/* 2. each row's error, and the films' sums */
+	for (size_t i = 0; i < n; i++) {
+		struct mrow *x = &r[i];
+		const char *const *f = x->f;
+		snprintf(key, sizeof key, "%s|%s", f[2], f[1]);
+		const struct acc *a = acc_get(rs, nrs, key);
+		double s = num(f[14]), e = num(f[15]);
+		x->err_text = f[15];
+		if (a && isfinite(s) && isfinite(e)) {
+			double rel = sqrt(a->s / a->n);
+			x->err = sqrt(e * e + rel * s * rel * s);
+			x->err_text = NULL;
+		}
+		double errv = x->err_text ? e : x->err;
+		if (!strcmp(f[1], "film") && !strcmp(f[11], "ok") && isfinite(s)) {
+			snprintf(key, sizeof key, "%s|%s|%s|%s|%s", f[2], f[3], f[4], f[6], f[5]);
+			struct acc *b = acc_find(film, &nfilm, key);
+			if (b)
+				b->s += s, b->q += s * s, b->e += errv * errv, b->n++;
+			if (!strcmp(f[0], "calibration")) {
+				snprintf(key, sizeof key, "%s|%s|%s|%s", f[2], f[3], f[4], f[6]);
+				struct acc *c = acc_find(cal, &ncal, key);
+				if (c)
+					c->s += s, c->q += s * s, c->e += errv * errv, c->n++;
+			}
+		}
+		x->th_stress = x->th_stress_se = x->th_energy = NAN;
+	}
+	/* 3. the theory reference of each run's case */
+	if (starts >= 2) {
+		int threads = omp_get_max_threads();
+		omp_set_num_threads(1);
+		for (size_t i = 0; i < n; i++)
+			theory_of(out, r[i].f[28], starts, tc, &ntc, &r[i].th_stress, &r[i].th_stress_se, &r[i].th_energy);
+		omp_set_num_threads(threads);
+	}
+	/* 4. the table */
+	char path[4200];
+	snprintf(path, sizeof path, "%s/methods.csv", out);
+	struct output_file o;
+	if ((st = output_open(&o, path, err)))
+		goto done;
+	fprintf(o.f, "%s\n", vv_methods_header);
+	size_t rows = 0;
+	for (size_t i = 0; i < n; i++) {
+		const struct mrow *x = &r[i];
+		const char *const *f = x->f;
+		snprintf(key, sizeof key, "%s|%s", f[2], f[1]);
+		const struct acc *a = acc_get(rs, nrs, key);
+		double rel = a ? sqrt(a->s / a->n) : NAN, ref = NAN, rerr = NAN;
+		snprintf(key, sizeof key, "%s|%s|%s|%s|%s", f[2], f[3], f[4], f[6], f[5]);
+		const struct acc *b = acc_get(film, nfilm, key);
+		snprintf(key, sizeof key, "%s|%s|%s|%s", f[2], f[3], f[4], f[6]);
+		const struct acc *c = acc_get(cal, ncal, key);
+		if (b)
+			ref = b->s / b->n, rerr = comb_se(b);
+		else if (c)
+			ref = c->s / c->n, rerr = comb_se(c);
+		write_row(o.f, x, f[0], rel, ref, rerr);
+		rows++;
+		double R = num(f[7]);
+		if (num(f[4]) == 0.01 && !strcmp(f[2], "manybody") && !strcmp(f[3], "full_implicit") &&
+		    num(f[6]) == 0.032 && num(f[9]) == 1 &&
+		    ((!strcmp(f[0], "calibration") && !strcmp(f[1], "film")) || (!strcmp(f[0], "bulk") && R == 0.2) ||
+		     (!strcmp(f[0], "momentum") && !strcmp(f[1], "drop_osc")))) {
+			write_row(o.f, x, "resolution", rel, ref, rerr);
+			rows++;
+		}
+	}
+	st = output_commit(&o, err);
+	if (nrows)
+		*nrows = rows;
+done:
+	for (size_t i = 0; i < n; i++)
+		free(r[i].line);
+	free(r);
+	free(grp);
+	free(rs);
+	free(film);
+	free(cal);
+	free(tc);
+	if (g.gl_pathc)
+		globfree(&g);
+	return st;
+}
