@@ -67,6 +67,11 @@ struct data_snap {
 	double *f[DATA_SNAP_FIELDS];   /* f[k][i * ncomp + c] */
 };
 int data_snap_read(const char *path, struct data_snap *s, struct mpf_error *err);
+/* Write s as legacy VTK (POINTS at %.12g, VERTICES, each field as SCALARS or VECTORS at
+   %.10g, the digits of output_vtk),
+   atomically; title is the file's second line (one line, no newline), t and step go
+   into it when they are set, as output_vtk writes them, so that data_snap_read gets them back. */
+int data_snap_write(const char *path, const struct data_snap *s, const char *title, struct mpf_error *err);
 /* A field by name with ncomp components (1: scalar, 3: vector), NULL if none. */
 const double *data_snap_field(const struct data_snap *s, const char *name, int ncomp);
 void data_snap_free(struct data_snap *s);

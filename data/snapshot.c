@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "data.h"
+#include "output.h"
 
 #define MAXPOINTS (1L << 28)
 
@@ -378,4 +379,39 @@ void data_paths_free(char **paths, size_t n)
 	for (size_t k = 0; k < n; k++)
 		free(paths[k]);
 	free(paths);
+}
+
+int data_snap_write(const char *path, const struct data_snap *s, const char *title, struct mpf_error *err)
+{
+	if (strchr(title, '\n'))
+		return mpf_fail(err, MPF_EINPUT, "%s: a VTK title is one line", path);
+	struct output_file o;
+	int st = output_open(&o, path, err);
+	if (st)
+		return st;
+	FILE *f = o.f;
+	fprintf(f, "# vtk DataFile Version 3.0\n%s", title);
+	if (isfinite(s->t))
+		fprintf(f, " t=%.10g", s->t);
+	if (s->step >= 0)
+		fprintf(f, " step=%ld", s->step);
+	fprintf(f, "\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n", s->n);
+	for (size_t i = 0; i < s->n; i++)
+		fprintf(f, "%.12g %.12g 0\n", s->x[i], s->y[i]);
+	fprintf(f, "VERTICES %zu %zu\n", s->n, 2 * s->n);
+	for (size_t i = 0; i < s->n; i++)
+		fprintf(f, "1 %zu\n", i);
+	if (s->nfield > 0)
+		fprintf(f, "POINT_DATA %zu\n", s->n);
+	for (int k = 0; k < s->nfield; k++) {
+		int nc = s->ncomp[k];
+		if (nc == 3)
+			fprintf(f, "VECTORS %s double\n", s->fname[k]);
+		else
+			fprintf(f, "SCALARS %s double %d\nLOOKUP_TABLE default\n", s->fname[k], nc);
+		for (size_t i = 0; i < s->n; i++)
+			for (int c = 0; c < nc; c++)
+				fprintf(f, "%.10g%c", s->f[k][i * nc + c], c == nc - 1 ? '\n' : ' ');
+	}
+	return output_commit(&o, err);
 }

@@ -210,25 +210,41 @@ void write_select(struct ctx *c)
 			umax = fmax(umax, hypot(u[3 * i], u[3 * i + 1]));
 			ext1 = fmax(ext1, fmax(fabs(in.x[i]), fabs(in.y[i])));
 		}
-		FILE *v = sel ? open_out(c->data, "fig1.vtk") : NULL;
-		if (v) {
-			fprintf(v, "# vtk DataFile Version 3.0\nfig1: every other site of %s t=0\nASCII\n"
-				   "DATASET POLYDATA\nPOINTS %d double\n", p, keep);
+		/* the kept sites as a snapshot of their own, written through the data layer */
+		size_t nk = (size_t)keep ? (size_t)keep : 1;
+		struct data_snap out = { .t = 0.0, .step = -1, .n = (size_t)keep, .nfield = 2,
+					 .fname = { "type", "velocity" }, .ncomp = { 1, 3 } };
+		out.x = malloc(nk * sizeof *out.x);
+		out.y = malloc(nk * sizeof *out.y);
+		out.f[0] = malloc(nk * sizeof *out.f[0]);
+		out.f[1] = malloc(3 * nk * sizeof *out.f[1]);
+		int wrote = 0;
+		if (sel && out.x && out.y && out.f[0] && out.f[1]) {
+			size_t k = 0;
 			for (size_t i = 0; i < in.n; i++)
-				if (sel[i])
-					fprintf(v, "%.10g %.10g 0\n", in.x[i], in.y[i]);
-			fprintf(v, "VERTICES %d %d\n", keep, 2 * keep);
-			for (int i = 0; i < keep; i++)
-				fprintf(v, "1 %d\n", i);
-			fprintf(v, "POINT_DATA %d\nSCALARS type int 1\nLOOKUP_TABLE default\n", keep);
-			for (size_t i = 0; i < in.n; i++)
-				if (sel[i])
-					fprintf(v, "%d\n", ty ? (int)ty[i] : 0);
-			fputs("VECTORS velocity double\n", v);
-			for (size_t i = 0; i < in.n; i++)
-				if (sel[i])
-					fprintf(v, "%.10g %.10g 0\n", u[3 * i], u[3 * i + 1]);
-			fclose(v);
+				if (sel[i]) {
+					out.x[k] = in.x[i];
+					out.y[k] = in.y[i];
+					out.f[0][k] = ty ? ty[i] : 0;
+					out.f[1][3 * k] = u[3 * i];
+					out.f[1][3 * k + 1] = u[3 * i + 1];
+					out.f[1][3 * k + 2] = 0;
+					k++;
+				}
+			char vp[PATHLEN], title[PATHLEN + 64];
+			struct mpf_error we = { 0 };
+			sfmt(vp, sizeof vp, "%s/fig1.vtk", c->data);
+			sfmt(title, sizeof title, "fig1: every other site of %s", p);
+			if (data_snap_write(vp, &out, title, &we))
+				fprintf(stderr, "report-values: %s\n", we.msg);
+			else
+				wrote = 1;
+		}
+		free(out.x);
+		free(out.y);
+		free(out.f[0]);
+		free(out.f[1]);
+		if (wrote) {
 			/* the longest arrow about 1.8 l0 long, the scale rounded down to 1, 2 or 5
 			   times a power of ten so that the title can say it plainly */
 			double scale = umax > 0 ? 1.8 * l0 / umax : 1;

@@ -109,6 +109,26 @@ static void test_snapshot_roundtrip(void **state)
 		assert_true(u[3 * i] == printed("%.10g", P->u[i]) && u[3 * i + 1] == printed("%.10g", P->v[i]));
 		assert_true(u[3 * i + 2] == 0);
 	}
+	/* written back through the data layer (what report-values writes for Fig. 1) and read
+	   again: the same points, fields, time and step, to the bit */
+	char path2[256];
+	snprintf(path2, sizeof path2, "%s/copy.vtk", tmp_dir());
+	assert_int_equal(data_snap_write(path2, &v, "a copy", &err), MPF_OK);
+	struct data_snap w;
+	assert_int_equal(data_snap_read(path2, &w, &err), MPF_OK);
+	assert_int_equal(w.n, v.n);
+	assert_int_equal(w.nfield, v.nfield);
+	assert_true(w.t == v.t && w.step == v.step);
+	for (size_t i = 0; i < v.n; i++)
+		assert_true(w.x[i] == v.x[i] && w.y[i] == v.y[i]);
+	for (int k = 0; k < v.nfield; k++) {
+		assert_string_equal(w.fname[k], v.fname[k]);
+		assert_int_equal(w.ncomp[k], v.ncomp[k]);
+		for (size_t i = 0; i < v.n * (size_t)v.ncomp[k]; i++)
+			assert_true(w.f[k][i] == v.f[k][i]);
+	}
+	data_snap_free(&w);
+	assert_int_not_equal(data_snap_write(path2, &v, "two\nlines", &err), MPF_OK);
 	data_snap_free(&v);
 	sim_free(&s);
 
