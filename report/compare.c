@@ -254,13 +254,9 @@ static void consistency(FILE *f, const struct ctx *c)
 	double te = jnum(jkey(th, "energy")), ts = jnum(jkey(th, "stress"));
 	if (isfinite(te)) {
 		fputs("its reconstructed flat face ", f);
-		tex_num(f, te, 5);
-		fputs(" $\\pm$ ", f);
-		tex_num(f, jnum(jkey(th, "energy_se")), 2);
+		pm(f, te, jnum(jkey(th, "energy_se")), 5);
 		fputs(" (surface energy; surface stress ", f);
-		tex_num(f, ts, 4);
-		fputs(" $\\pm$ ", f);
-		tex_num(f, jnum(jkey(th, "stress_se")), 2);
+		pm(f, ts, jnum(jkey(th, "stress_se")), 4);
 		fprintf(f, ", %.0f starts). ", jnum(jkey(th, "starts")));
 	}
 	const char *tn = jstr(jkey(t, "note"));

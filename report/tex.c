@@ -72,8 +72,7 @@ void tex_text(FILE *f, const char *s)
 	}
 }
 
-/* A number in math mode with `digits` significant digits, "n/a" when not finite. */
-/* a number inside math in the format fmt, or \mathrm{n/a} when it is missing */
+/* A number inside math in the format fmt, or \mathrm{n/a} when it is missing. */
 void tex_in_math(FILE *f, const char *fmt, double v)
 {
 	if (!isfinite(v))
@@ -82,6 +81,7 @@ void tex_in_math(FILE *f, const char *fmt, double v)
 		fprintf(f, fmt, v);
 }
 
+/* A number in math mode with `digits` significant digits, "n/a" when not finite. */
 void tex_num(FILE *f, double v, int digits)
 {
 	if (!isfinite(v)) {

@@ -267,10 +267,9 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 	data_json_add_bool(o, "band_pass", g->band_pass);
 	/* each judged sigma against the band, listed or not */
 	x = data_json_add_object(o, "in_band");
-	double lo = vv_table_num(paper, "band", "sigma_min"), hi = vv_table_num(paper, "band", "sigma_max");
 	for (int c = 0; c < nc; c++)
 		if (isfinite(b[c].sigma))
-			data_json_add_bool(x, b[c].name, b[c].sigma >= lo && b[c].sigma <= hi);
+			data_json_add_bool(x, b[c].name, vv_in_band(paper, b[c].sigma));
 	data_json_add_str(o, "benchmarks", vv_table_get(gate, "reproduction", "benchmarks"));
 	x = data_json_add_object(o, "sigmas");
 	for (int c = 0; c < nc; c++)
@@ -636,7 +635,7 @@ int main(int argc, char **argv)
 				struct mpf_error te = { 0 };
 				fprintf(stderr, "vv judge: the theory reference from %s (%g starts, a few seconds each) ...\n",
 					vc[c].path, ns);
-				if (!(ns >= 2 && ns <= 64) || vv_theory_compute(&vc[c], (int)ns, &th, &te))
+				if (!(ns >= 2 && ns <= 64) || vv_theory_compute(&vc[c].c, vc[c].path, (int)ns, &th, &te))
 					fprintf(stderr, "vv: theory: %s\n", te.msg[0] ? te.msg : "gate.ini [theory] starts must be 2 to 64");
 			}
 	}

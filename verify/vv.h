@@ -305,6 +305,8 @@ struct vv_gate {
 	char verdict[32];
 	int regression_enforced, reproduction_enforced;   /* gate.ini's "enforced" keys */
 };
+/* sigma lies in paper.ini's reproduction band [sigma_min, sigma_max] (0 when not finite) */
+int vv_in_band(const struct vv_table *paper, double sigma);
 /* Regression against [expected.<subset>] of gate.ini; reproduction against paper.ini's
    band for the benchmarks gate.ini lists. Missing expected values fail ("not recorded"). */
 int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, const char *subset,
@@ -328,7 +330,9 @@ struct vv_theory {
 	char source[160];              /* the case file it was computed from */
 	char formula[256];
 };
-int vv_theory_compute(const struct vv_case *vc, int starts, struct vv_theory *t, struct mpf_error *err);
+/* from the case parameters c; source names the case file in t->source */
+int vv_theory_compute(const struct case_params *c, const char *source, int starts, struct vv_theory *t,
+		      struct mpf_error *err);
 /* gate.ini [theory]: each listed benchmark's energy route (sigma_energy, with its error of
    record and its redraw degrees of freedom) against t->energy:
    |difference| <= k sqrt(se^2 + se_theory^2), k at the [regression] level alpha for the

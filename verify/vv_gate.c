@@ -161,6 +161,12 @@ double vv_gate_welch(double se_a, double nu_a, double se_b, double nu_b)
 	return den > 0 ? (a + b) * (a + b) / den : INFINITY;
 }
 
+int vv_in_band(const struct vv_table *paper, double sigma)
+{
+	return isfinite(sigma) && sigma >= vv_table_num(paper, "band", "sigma_min") &&
+	       sigma <= vv_table_num(paper, "band", "sigma_max");
+}
+
 /* Two independent draws a and b of one quantity (a run and its record, or two
    estimates of one constant): they may differ by tol = k sqrt(se_a^2 + se_b^2), k the
    quantile at alpha for the Welch degrees of freedom nu of the two. */
@@ -324,7 +330,7 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 	int band_ok = 1;
 	for (char *w = strtok(buf, " \t"); w; w = strtok(NULL, " \t")) {
 		const struct vv_bench *x = bench_named(b, nb, w);
-		band_ok &= x && isfinite(x->sigma) && x->sigma >= lo && x->sigma <= hi;
+		band_ok &= x && vv_in_band(paper, x->sigma);
 		char *r = g->nreason < 16 ? g->reasons[g->nreason] : NULL;
 		size_t len = sizeof g->reasons[0];
 		if (!r)
@@ -333,7 +339,7 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 			snprintf(r, len, "%s: not judged in this run", w), g->nreason++;
 		else if (!isfinite(x->sigma))
 			snprintf(r, len, "%s: no sigma", w), g->nreason++;
-		else if (x->sigma < lo || x->sigma > hi)
+		else if (!vv_in_band(paper, x->sigma))
 			snprintf(r, len, "%s: sigma %.4f outside [%g, %g]", w, x->sigma, lo, hi), g->nreason++;
 		const struct vv_item *cv = x ? vv_get(x, "caveat") : NULL;
 		if (cv && g->nreason < 16)

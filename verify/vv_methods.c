@@ -26,14 +26,12 @@
    but for the added columns. */
 #include <glob.h>
 #include <math.h>
-#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "output.h"
-#include "theory.h"
 #include "vv.h"
 
 #define NF 29              /* fields of a row.csv line */
@@ -130,18 +128,15 @@ static void theory_of(const char *out, const char *dir, int starts, struct th_ca
 			*energy = tc[i].energy;
 			return;
 		}
-	struct theory_relax_opts o;
-	theory_relax_defaults(&o, THEORY_RELAX_FREE);
-	o.starts = starts;
-	struct theory_face_result fr;
+	struct vv_theory t;
 	fprintf(stderr, "vv methods: theory of %s (%s, l0 %g, r_es %g; %d starts) ...\n", dir, c.surface_model, c.l0,
-		c.res, o.starts);
-	if (theory_relaxed(&c, &o, &fr, &err)) {
+		c.res, starts);
+	if (vv_theory_compute(&c, path, starts, &t, &err)) {
 		fprintf(stderr, "vv methods: %s: theory: %s\n", path, err.msg);
 	} else {
-		*stress = fr.stress;
-		*stress_se = fr.stress_sd / sqrt((double)fr.starts);
-		*energy = fr.gamma;
+		*stress = t.stress;
+		*stress_se = t.stress_se;
+		*energy = t.energy;
 	}
 	if (*ntc < MAX_KEYS) {
 		snprintf(tc[*ntc].key, sizeof tc[*ntc].key, "%s", key);
@@ -307,13 +302,9 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 		x->th_stress = x->th_stress_se = x->th_energy = NAN;
 	}
 	/* 3. the theory reference of each run's case */
-	if (starts >= 2) {
-		int threads = omp_get_max_threads();
-		omp_set_num_threads(1);
+	if (starts >= 2)
 		for (size_t i = 0; i < n; i++)
 			theory_of(out, r[i].f[28], starts, tc, &ntc, &r[i].th_stress, &r[i].th_stress_se, &r[i].th_energy);
-		omp_set_num_threads(threads);
-	}
 	/* 4. the table */
 	char path[4200];
 	snprintf(path, sizeof path, "%s/methods.csv", out);

@@ -11,7 +11,8 @@
 #include "theory.h"
 #include "vv.h"
 
-int vv_theory_compute(const struct vv_case *vc, int starts, struct vv_theory *t, struct mpf_error *err)
+int vv_theory_compute(const struct case_params *c, const char *source, int starts, struct vv_theory *t,
+		      struct mpf_error *err)
 {
 	memset(t, 0, sizeof *t);
 	t->energy = t->energy_se = t->stress = t->stress_se = t->frozen_energy = t->frozen_stress = NAN;
@@ -27,11 +28,11 @@ int vv_theory_compute(const struct vv_case *vc, int starts, struct vv_theory *t,
 	   runs, where OpenMP's barriers cost far more than they gain */
 	int threads = omp_get_max_threads();
 	omp_set_num_threads(1);
-	int st = theory_relaxed(&vc->c, &o, &fr, err);
+	int st = theory_relaxed(c, &o, &fr, err);
 	if (!st)
-		st = theory_frozen(&vc->c, THEORY_FACE_10, &f10, err);
+		st = theory_frozen(c, THEORY_FACE_10, &f10, err);
 	if (!st)
-		st = theory_continuum(&vc->c, 1e-8, &t->continuum, &cerr, err);
+		st = theory_continuum(c, 1e-8, &t->continuum, &cerr, err);
 	omp_set_num_threads(threads);
 	if (st)
 		return st;
@@ -46,7 +47,7 @@ int vv_theory_compute(const struct vv_case *vc, int starts, struct vv_theory *t,
 	t->stress_se = fr.stress_sd / sqrt((double)fr.starts);
 	t->frozen_energy = f10.gamma;
 	t->frozen_stress = f10.stress;
-	snprintf(t->source, sizeof t->source, "%.159s", vc->path);
+	snprintf(t->source, sizeof t->source, "%.159s", source);
 	snprintf(t->formula, sizeof t->formula,
 		 "the reconstructed (10) face: min of E_s + E_P over every particle position, "
 		 "(E - N e_bulk) / (2 L_x), mean of %d starts (the outer %d layers displaced by up to %g l0), "
