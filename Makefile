@@ -155,7 +155,7 @@ REPORT_OBJ := $(patsubst %.c,$(B)/%.o,$(wildcard report/*.c))
 $(B)/report-values: $(REPORT_OBJ) $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS)
 .PHONY: figures
-figures: $(B)/report-values $(B)/render
+figures: $(B)/report-values $(B)/render $(B)/vv
 	@sh figures/figures.sh $(B) $(O)
 report: figures
 	@sh report/build.sh $(B) $(O)

@@ -1,6 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # figures.sh BUILD_DIR OUT_DIR - every figure of the report, from data files only.
+#   BUILD_DIR/vv study       the methods study's analysis, OUT_DIR/study/analysis.json
 #   BUILD_DIR/report-values  extracts what the plots need from OUT_DIR/results.json and
 #                            OUT_DIR/runs/ into OUT_DIR/figures/data/ (and picks the runs)
 #   BUILD_DIR/render         particle pictures (PNG) of the VTK snapshots, framed with
@@ -32,6 +33,14 @@ note() { # note NAME TEXT: the figure NAME is not there, and why (LaTeX specials
 	skipped=$((skipped + 1))
 }
 
+# the methods study's analysis (vv study: fits, fronts, verdicts), when the study has run
+if [ -f "$O/study/methods.csv" ]; then
+	if [ -x "$B/vv" ]; then
+		"$B/vv" study "$O/study" 2>> "$log" || echo "figures: vv study failed (see $log)" >&2
+	else
+		echo "figures: $B/vv is missing (make $B/vv)" >&2
+	fi
+fi
 if [ -x "$B/report-values" ]; then
 	"$B/report-values" --out "$O" 2>> "$log" || echo "figures: report-values failed (see $log)" >&2
 else

@@ -78,6 +78,7 @@ int listed(const char *list, const char *name);
 void tex_text(FILE *f, const char *s);
 void tex_in_math(FILE *f, const char *fmt, double v);
 void tex_num(FILE *f, double v, int digits);
+void tex_pm(FILE *f, double v, double e, int digits);
 void tex_value(FILE *f, const char *s);
 void tex_json(FILE *f, struct json_object *o);
 void macro_begin(FILE *f, const char *name);

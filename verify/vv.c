@@ -12,6 +12,7 @@
 
 #include "output.h"
 #include "vv.h"
+#include "vv_study.h"
 
 #define MAX_CASES 16
 
@@ -27,6 +28,7 @@ static void usage(FILE *f)
 		"                [--uref U] [--esigma S] | vv row --header\n"
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
 		"       vv methods OUT [--starts N | --no-theory]\n"
+		"       vv study OUT [--table FILE]\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark.\n"
@@ -55,6 +57,13 @@ static void usage(FILE *f)
 		"       stress and energy, solver/theory.c, from N starts of the minimiser, default 6)\n"
 		"       with err_theory = |sigma / stress - 1| (verify/vv_methods.c); --no-theory leaves\n"
 		"       those columns nan.\n"
+		"study  the methods study's analysis (verify/vv_study.c), OUT/methods.csv,\n"
+		"       OUT/calibration.csv and the rows' series.csv into OUT/analysis.json: the bulk\n"
+		"       pressure's line fits, momentum drifts, the stability map against the capillary\n"
+		"       limit, the kernel radius, the orders of convergence, the Pareto front and the\n"
+		"       cheapest run within 5%% of the converged sigma, each row named by its index in\n"
+		"       methods.csv; Table 1 (default reference/table1.ini) gives r_e, the paper's setting\n"
+		"       and the density m / l0^2. The report typesets the file.\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
@@ -475,6 +484,8 @@ int main(int argc, char **argv)
 		return row_main(argc, argv);
 	if (!strcmp(argv[1], "coverage"))
 		return coverage_main(argc, argv);
+	if (!strcmp(argv[1], "study"))
+		return vv_study_main(argc, argv);
 	if (!strcmp(argv[1], "methods")) {
 		int starts = 6;
 		const char *dir = NULL;
@@ -510,7 +521,7 @@ int main(int argc, char **argv)
 	}
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage or methods)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods or study)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";

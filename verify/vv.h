@@ -213,6 +213,11 @@ int vv_oscillation_fit(const double *t, const double *y, size_t n, double t0, do
 		       double *sigma, double *err, double *period);
 int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
 			 struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
+/* fit_line (fit.h) weighted by w = 1/sd^2, its errors scaled by sqrt(chi2/dof) where that
+   exceeds 1 (the Birge ratio: a lack of fit the weights do not know); the capillary
+   pressure's line and the methods study's bulk lines */
+struct fit_line;
+int vv_fit_line_birge(const double *x, const double *y, const double *w, size_t n, struct fit_line *fl);
 int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
 		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
 int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,

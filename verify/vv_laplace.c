@@ -45,10 +45,15 @@ static int fit_radii_as(const double *R, const double *p, const double *e, int n
 		}
 	if (m < 2)
 		return FIT_EINPUT;
-	int st = fit_line(x, y, w, m, fl);
+	return birge ? vv_fit_line_birge(x, y, w, (size_t)m, fl) : fit_line(x, y, w, (size_t)m, fl);
+}
+
+int vv_fit_line_birge(const double *x, const double *y, const double *w, size_t n, struct fit_line *fl)
+{
+	int st = fit_line(x, y, w, n, fl);
 	/* an imperfect line (finite-size terms beyond sigma/R) shows as chi2/dof > 1: scale
 	   the errors by its square root (Birge ratio) rather than trust the weights alone */
-	if (!st && birge && fl->dof > 0 && fl->chi2 > fl->dof) {
+	if (!st && fl->dof > 0 && fl->chi2 > fl->dof) {
 		double k = sqrt(fl->chi2 / fl->dof);
 		fl->err_slope *= k;
 		fl->err_intercept *= k;
