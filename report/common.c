@@ -238,20 +238,14 @@ struct json_object *check(const struct ctx *c, const char *name)
 	return jkey(jkey(c->res, "checks"), name);
 }
 
-/* "sigma" is the mechanical fit and "sigma_eq6" the Eq. (6) one; an older
-   results.json had "sigma" for Eq. (6) and "sigma_mech" beside it. */
+/* "sigma" is the mechanical fit and "sigma_eq6" the Eq. (6) one (vv judge) */
 void press_measures(const struct ctx *c, struct press_fit *mech, struct press_fit *eq6)
 {
 	struct json_object *p = bench(c, B_PRESS);
-	int now = jkey(p, "sigma_eq6") != NULL;
-	*mech = (struct press_fit){jnum(jkey(p, now ? "sigma" : "sigma_mech")),
-				   jnum(jkey(p, now ? "sigma_err" : "sigma_mech_err")),
-				   jnum(jkey(p, now ? "intercept" : "intercept_mech")),
-				   now ? jnum(jkey(p, "intercept_err")) : NAN};
-	*eq6 = (struct press_fit){jnum(jkey(p, now ? "sigma_eq6" : "sigma")),
-				  jnum(jkey(p, now ? "sigma_eq6_err" : "sigma_err")),
-				  jnum(jkey(p, now ? "intercept_eq6" : "intercept")),
-				  jnum(jkey(p, now ? "intercept_eq6_err" : "intercept_err"))};
+	*mech = (struct press_fit){jnum(jkey(p, "sigma")), jnum(jkey(p, "sigma_err")), jnum(jkey(p, "intercept")),
+				   jnum(jkey(p, "intercept_err"))};
+	*eq6 = (struct press_fit){jnum(jkey(p, "sigma_eq6")), jnum(jkey(p, "sigma_eq6_err")),
+				  jnum(jkey(p, "intercept_eq6")), jnum(jkey(p, "intercept_eq6_err"))};
 }
 
 double density(const struct ctx *c)

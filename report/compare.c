@@ -8,20 +8,18 @@
 
 #include "values.h"
 
-/* "Matches the paper" for a quantity the paper gives without an error: within the 10 %
-   by which reference/paper.ini widens the paper's sigmas into the reproduction band. */
-static const double MATCH_REL = 0.10;
-
-/* " (+12 % from the paper: matches within 10 %)" style verdict of ours against ref */
-static void against(FILE *f, double ours, double ref)
+/* " (+12 % from the paper: matches within 10 %)" style verdict of one of results.json's
+   paper_match entries (vv judge: ours against the paper's, within [band] match_rel) */
+static void against(FILE *f, struct json_object *m)
 {
-	if (!isfinite(ours) || !isfinite(ref) || ref == 0) {
+	double off = jnum(jkey(m, "off"));
+	int ok = jbool(jkey(m, "matches"));
+	if (!isfinite(off) || ok < 0) {
 		fputs(" (n/a)", f);
 		return;
 	}
-	double d = ours / ref - 1;
-	fprintf(f, " (%+.0f\\,\\%%: %s)", 100 * d,
-		fabs(d) <= MATCH_REL ? "\\textcolor{okgreen}{matches within 10\\,\\%}" : "\\textcolor{red}{does not match}");
+	fprintf(f, " (%+.0f\\,\\%%: %s)", 100 * off,
+		ok ? "\\textcolor{okgreen}{matches within 10\\,\\%}" : "\\textcolor{red}{does not match}");
 }
 
 /* "inside" / "outside" the reproduction band (vv judge), or nothing when sigma is missing */
@@ -32,75 +30,77 @@ static void band(FILE *f, const struct ctx *c, int b)
 		fprintf(f, ", %s the band", in ? "inside" : "outside");
 }
 
-static void drop_item(FILE *f, const struct ctx *c)
+/* What each of the paper's benchmarks gave against the paper, said once: on page one
+   (an item each) and under its figure. */
+void say_drop(FILE *f, const struct ctx *c)
 {
-	struct json_object *d = bench(c, B_DROP);
-	double R = jnum(jkey(d, "radius_equivalent")), rho = jnum(jkey(d, "density")), sp = c->paper[B_DROP];
-	double T = jnum(jkey(d, "paper_period"));
-	double P = jnum(jkey(d, "period"));
-	fputs("\\item \\textbf{Droplet oscillation:} period ", f);
-	tex_pm(f, P, jnum(jkey(d, "period_err")), 4);
+	struct json_object *d = bench(c, B_DROP), *m = jkey(jkey(d, "paper_match"), "period");
+	double sp = c->paper[B_DROP];
+	fputs("period ", f);
+	tex_pm(f, jnum(jkey(d, "period")), jnum(jkey(d, "period_err")), 4);
 	fputs("~s (damping rate ", f);
 	tex_num(f, jnum(jkey(d, "gamma")), 3);
-	fputs("~1/s); the paper's $\\sigma = ", f);
+	fputs("~1/s, fit over $t \\in [$", f);
+	tex_num(f, jnum(jkey(d, "fit_t0")), 3);
+	fputs(", ", f);
+	tex_num(f, jnum(jkey(d, "fit_t1")), 3);
+	fputs("$]$~s); the paper's $\\sigma = ", f);
 	tex_in_math(f, "%g", sp);
 	fputs("$ implies by Eq.~(12) a period $2\\pi\\sqrt{\\rho R^3 / (6 \\cdot ", f);
 	tex_in_math(f, "%g", sp);
 	fputs(")} = $ ", f);
-	tex_num(f, T, 3);
+	tex_num(f, jnum(jkey(m, "paper")), 3);
 	fputs("~s for $\\rho = $ ", f);
-	tex_num(f, rho, 3);
+	tex_num(f, jnum(jkey(d, "density")), 3);
 	fputs("~kg/m$^2$ and $R = $ ", f);
-	tex_num(f, R, 3);
+	tex_num(f, jnum(jkey(d, "radius_equivalent")), 3);
 	fputs("~m (ours)", f);
-	against(f, P, T);
+	against(f, m);
 	fputs("; our $\\sigma = $ ", f);
 	tex_pm(f, c->sigma[B_DROP], c->sigma_err[B_DROP], 4);
 	fputs("~N/m", f);
 	band(f, c, B_DROP);
-	fputs(".\n", f);
 }
 
-static void press_item(FILE *f, const struct ctx *c)
+void say_pressure(FILE *f, const struct ctx *c)
 {
-	struct press_fit m, e;
-	press_measures(c, &m, &e);
-	fputs("\\item \\textbf{Capillary pressure:} the mechanical (virial) interior pressure, the measure of "
-	      "record, gives $\\sigma = $ ", f);
-	tex_pm(f, m.sigma, m.sigma_err, 4);
+	struct json_object *p = bench(c, B_PRESS);
+	fputs("the mechanical (virial) interior pressure, the measure of record, gives $\\sigma = $ ", f);
+	tex_pm(f, c->sigma[B_PRESS], c->sigma_err[B_PRESS], 4);
 	fputs("~N/m with intercept ", f);
-	tex_pm(f, m.intercept, m.intercept_err, 3);
+	tex_pm(f, jnum(jkey(p, "intercept")), jnum(jkey(p, "intercept_err")), 3);
 	fputs("~N/m", f);
 	band(f, c, B_PRESS);
+	double r = jnum(jkey(p, "sigma_over_paper"));
+	if (isfinite(r))
+		fprintf(f, " (%.2f times the paper's)", r);
 	fputs("; the paper's Eq.~(6) pressure, shown beside it, gives $\\sigma = $ ", f);
-	tex_pm(f, e.sigma, e.sigma_err, 4);
+	tex_pm(f, jnum(jkey(p, "sigma_eq6")), jnum(jkey(p, "sigma_eq6_err")), 4);
 	fputs("~N/m with intercept ", f);
-	tex_pm(f, e.intercept, e.intercept_err, 3);
+	tex_pm(f, jnum(jkey(p, "intercept_eq6")), jnum(jkey(p, "intercept_eq6_err")), 3);
 	fputs("~N/m; the paper has $\\sigma = ", f);
 	tex_in_math(f, "%g", c->paper[B_PRESS]);
 	fputs("$~N/m through the origin. ", f);
-	if (isfinite(m.sigma) && isfinite(e.sigma) && m.sigma > 0)
-		fprintf(f, "Eq.~(6) reads %.2f times the mechanical slope: ", e.sigma / m.sigma);
+	double q = jnum(jkey(p, "eq6_over_mech"));
+	if (isfinite(q))
+		fprintf(f, "Eq.~(6) reads %.2f times the mechanical slope: ", q);
 	else
 		fputs("Why Eq.~(6) reads high: ", f);
 	fputs("in the disordered bulk of a relaxed drop the many-body force does not vanish, and Eq.~(6) omits "
-	      "the tension it carries (reproduction study).\n", f);
+	      "the tension it carries (reproduction study)", f);
 }
 
-static void rise_item(FILE *f, const struct ctx *c)
+void say_rise(FILE *f, const struct ctx *c)
 {
-	struct json_object *r = bench(c, B_RISE);
-	double dh = jnum(jkey(r, "h1_minus_h2")), pdh = jnum(jkey(r, "paper_h1_minus_h2"));
-	double pr1 = jnum(jkey(r, "paper_r1")), pr2 = jnum(jkey(r, "paper_r2"));
-	double shg = jnum(jkey(r, "sigma_half_gaps"));
-	fputs("\\item \\textbf{Capillary rise:} $h_1 - h_2 = $ ", f);
-	tex_num(f, dh, 3);
+	struct json_object *r = bench(c, B_RISE), *pm = jkey(r, "paper_match");
+	fputs("$h_1 - h_2 = $ ", f);
+	tex_num(f, jnum(jkey(r, "h1_minus_h2")), 3);
 	fputs("~m (spread ", f);
 	tex_num(f, jnum(jkey(r, "h1_minus_h2_spread")), 2);
 	fputs(") against the paper's ", f);
-	tex_num(f, pdh, 3);
+	tex_num(f, jnum(jkey(r, "paper_h1_minus_h2")), 3);
 	fputs("~m", f);
-	against(f, dh, pdh);
+	against(f, jkey(pm, "h1_minus_h2"));
 	double rate = jnum(jkey(r, "h_rate_second_half"));
 	if (jbool(jkey(check(c, "capillary_rise.equilibrium"), "pass")) == 0 && isfinite(rate)) {
 		fputs(", but not settled: it still rose by ", f);
@@ -108,15 +108,15 @@ static void rise_item(FILE *f, const struct ctx *c)
 		fputs("~m/s over the second half of the run, so this match depends on when the run stops", f);
 	}
 	fputs("; with the half-gap radii of complete wetting Eq.~(14) gives $\\sigma_\\mathrm{half\\,gaps} = $ ", f);
-	tex_num(f, shg, 3);
+	tex_num(f, jnum(jkey(r, "sigma_half_gaps")), 3);
 	fputs("~N/m (the paper's $\\sigma = ", f);
 	tex_in_math(f, "%g", c->paper[B_RISE]);
 	fputs("$ rests on $R_1 = ", f);
-	tex_in_math(f, "%g", pr1);
+	tex_in_math(f, "%g", jnum(jkey(r, "paper_r1")));
 	fputs("$, $R_2 = ", f);
-	tex_in_math(f, "%g", pr2);
+	tex_in_math(f, "%g", jnum(jkey(r, "paper_r2")));
 	fputs("$~m)", f);
-	against(f, shg, c->paper[B_RISE]);
+	against(f, jkey(pm, "sigma_half_gaps"));
 	fputs("; the fitted radii $R_1 = $ ", f);
 	tex_num(f, jnum(jkey(r, "r1")), 3);
 	fputs(", $R_2 = $ ", f);
@@ -125,6 +125,12 @@ static void rise_item(FILE *f, const struct ctx *c)
 	tex_pm(f, c->sigma[B_RISE], c->sigma_err[B_RISE], 4);
 	fputs("~N/m", f);
 	band(f, c, B_RISE);
+}
+
+static void item(FILE *f, const struct ctx *c, const char *title, void (*say)(FILE *, const struct ctx *))
+{
+	fprintf(f, "\\item \\textbf{%s:} ", title);
+	say(f, c);
 	fputs(".\n", f);
 }
 
@@ -395,9 +401,9 @@ void write_compare(FILE *f, struct ctx *c)
 		fputs(").", f);
 	} else {
 		fputs("\\begin{itemize}\\setlength\\itemsep{0pt}\n", f);
-		drop_item(f, c);
-		press_item(f, c);
-		rise_item(f, c);
+		item(f, c, "Droplet oscillation", say_drop);
+		item(f, c, "Capillary pressure", say_pressure);
+		item(f, c, "Capillary rise", say_rise);
 		film_item(f, c);
 		fputs("\\end{itemize}", f);
 	}

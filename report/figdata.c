@@ -133,33 +133,12 @@ void write_plot_data(struct ctx *c)
 		gp_num(f, "sigma_paper", c->paper[B_PRESS]);
 		fclose(f);
 	}
-	/* Fig. 8: circle centres and radii from results.json where it has them, else the
-	   judge's last circle fit of the first realisation (data/capillary_rise_menisci.csv:
-	   run,t,h1,h2,r1,r2,xc1,yc1,xc2,yc2,...) */
+	/* Fig. 8: the circles of the judge's last fit of the first realisation
+	   (data/capillary_rise_menisci.csv: run,t,h1,h2,r1,r2,xc1,yc1,xc2,yc2,...) */
 	double cx[3] = {NAN, NAN, NAN}, cy[3] = {NAN, NAN, NAN}, cr[3] = {NAN, NAN, NAN}, ch[3] = {NAN, NAN, NAN};
-	for (int k = 1; k <= 2; k++) {
-		char kx[3][4][24];
-		const char *kp[3][5];
-		static const char *const fmt[3][4] = {{"circle%d_xc", "xc%d", "x%d_c", "c%d_x"},
-						      {"circle%d_yc", "yc%d", "y%d_c", "c%d_y"},
-						      {"circle%d_r", "r%d", "R%d", "circle%d_R"}};
-		for (int a = 0; a < 3; a++) {
-			for (int b = 0; b < 4; b++) {
-				sfmt(kx[a][b], sizeof kx[a][b], fmt[a][b], k);
-				kp[a][b] = kx[a][b];
-			}
-			kp[a][4] = NULL;
-		}
-		char hk[8];
-		sfmt(hk, sizeof hk, "h%d", k);
-		cx[k] = jnum_any(r, kp[0]);
-		cy[k] = jnum_any(r, kp[1]);
-		cr[k] = jnum_any(r, kp[2]);
-		ch[k] = jnum(jkey(r, hk));
-	}
 	judge_data(c->out, BENCH[2], "_menisci.csv", csv, sizeof csv);
 	struct data_series m;
-	if ((!isfinite(cx[1]) || !isfinite(cy[1]) || !isfinite(cx[2]) || !isfinite(cy[2])) && load_table(csv, &m) == 0) {
+	if (load_table(csv, &m) == 0) {
 		/* the rows of the first run come first; the run column is text (NaN here), so
 		   take the last row before the time goes back */
 		const double *t = data_series_col(&m, "t");
@@ -177,11 +156,10 @@ void write_plot_data(struct ctx *c)
 		sfmt(c->circle_source, sizeof c->circle_source, "the judge's last circle fit (%s)",
 		     csv + strlen(c->out) + 1);
 		data_series_free(&m);
-	} else if (isfinite(cx[1]))
-		sfmt(c->circle_source, sizeof c->circle_source, "results.json");
+	}
 	f = open_out(c->data, "capillary_rise.gp");
 	if (f) {
-		fputs("# written by report-values: the fitted menisci (results.json or data/capillary_rise_menisci.csv)\n", f);
+		fputs("# written by report-values: the fitted menisci (data/capillary_rise_menisci.csv)\n", f);
 		for (int k = 1; k <= 2; k++) {
 			char name[16];
 			sfmt(name, sizeof name, "c%d_x", k);

@@ -10,74 +10,22 @@
 /* Sentences about the figures, driven by the data. */
 void write_sentences(FILE *f, struct ctx *c)
 {
-	struct json_object *d = bench(c, B_DROP), *r = bench(c, B_RISE);
-	double Ru = jnum(jkey(d, "radius_equivalent"));
-	double T = jnum(jkey(d, "period"));
-	/* Eq. (12) with the paper's sigma, undamped (vv judge) */
-	double taup = jnum(jkey(d, "paper_period"));
 	macro_begin(f, "DropletSentence");
-	fputs("Our fitted period is $\\tau = $ ", f);
-	tex_num(f, T, 4);
-	fputs(" $\\pm$ ", f);
-	tex_num(f, jnum(jkey(d, "period_err")), 2);
-	fputs("~s (damping rate $\\gamma = $ ", f);
-	tex_num(f, jnum(jkey(d, "gamma")), 3);
-	fputs("~1/s, fit over $t \\in [$", f);
-	tex_num(f, jnum(jkey(d, "fit_t0")), 3);
-	fputs(", ", f);
-	tex_num(f, jnum(jkey(d, "fit_t1")), 3);
-	fputs("$]$~s), giving $\\sigma = $ ", f);
-	tex_num(f, c->sigma[0], 3);
-	fputs("~N/m; the paper's $\\sigma = ", f);
-	tex_in_math(f, "%g", c->paper[B_DROP]);
-	fputs("$ implies $\\tau = ", f);
-	tex_in_math(f, "%.3f", taup);
-	fputs("$~s by Eq.~(12) for $R = ", f);
-	tex_in_math(f, "%g", Ru);
-	fputs("$~m", f);
-	if (isfinite(T) && T > 0 && isfinite(taup))
-		fprintf(f, " (our period is %.2f times that)", T / taup);
+	fputs("Our fitted ", f);
+	say_drop(f, c);
 	fputs(".", f);
 	macro_end(f);
 
-	struct press_fit m, e6;
-	press_measures(c, &m, &e6);
 	macro_begin(f, "PressureSentence");
-	fputs("The mechanical (virial) pressure, the measure of record, gives $\\sigma = $ ", f);
-	tex_num(f, m.sigma, 3);
-	fputs(" $\\pm$ ", f);
-	tex_num(f, m.sigma_err, 2);
-	fputs("~N/m with intercept ", f);
-	tex_num(f, m.intercept, 3);
-	fputs(" $\\pm$ ", f);
-	tex_num(f, m.intercept_err, 2);
-	fputs("~N/m; the paper's Eq.~(6) pressure beside it gives $\\sigma = $ ", f);
-	tex_num(f, e6.sigma, 3);
-	fputs(" $\\pm$ ", f);
-	tex_num(f, e6.sigma_err, 2);
-	fputs("~N/m with intercept ", f);
-	tex_num(f, e6.intercept, 3);
-	fputs("~N/m; the paper's line $\\sigma = ", f);
-	tex_in_math(f, "%g", c->paper[B_PRESS]);
-	fputs("$ passes through the origin", f);
-	if (isfinite(m.sigma / c->paper[B_PRESS]))
-		fprintf(f, " (our mechanical slope is %.2f times the paper's)", m.sigma / c->paper[B_PRESS]);
-	fputs(". Eq.~(6) reads high: in the relaxed drop's disordered bulk the many-body force does not vanish "
-	      "and Eq.~(6) omits the tension it carries (reproduction study).", f);
+	fputs("Here ", f);
+	say_pressure(f, c);
+	fputs(".", f);
 	/* does P_mech R follow the surface's density (the radii in the order of density)? */
-	double dens[32], pmr[32];
-	int nd = jnums(jkey(bench(c, B_PRESS), "surface_particles_per_length"), dens, 32);
-	if (nd > 2 && jnums(jkey(bench(c, B_PRESS), "p_mech_times_R"), pmr, 32) == nd) {
-		int up = 0, down = 0;
-		for (int i = 0; i < nd; i++)
-			for (int j = 0; j < nd; j++)
-				if (dens[j] > dens[i]) {
-					up += pmr[j] > pmr[i];
-					down += pmr[j] < pmr[i];
-				}
+	double falls = jnum(jkey(bench(c, B_PRESS), "p_mech_R_falls_with_density"));
+	if (isfinite(falls)) {
 		fputs(" Ordered by their surface particles per length (Fig.~\\ref{fig:surface-density}), the radii's "
 		      "$P_\\mathrm{mech} R$ ", f);
-		if (down && !up)
+		if (falls > 0)
 			fputs("fall monotonically: a drop's stress follows the density its surface froze with.", f);
 		else
 			fputs("are not monotone in it here, unlike the runs of record (\\texttt{docs/findings.md}).", f);
@@ -85,28 +33,9 @@ void write_sentences(FILE *f, struct ctx *c)
 	macro_end(f);
 
 	macro_begin(f, "RiseSentence");
-	int settled = jbool(jkey(check(c, "capillary_rise.equilibrium"), "pass"));
-	double rate = jnum(jkey(r, "h_rate_second_half"));
-	if (settled > 0)
-		fputs("At equilibrium (the rule of the equilibrium check) our $h_1 - h_2 = $ ", f);
-	else {
-		fputs("Not at equilibrium by the rule of the equilibrium check", f);
-		if (isfinite(rate)) {
-			fputs(" ($h_1 - h_2$ still rose by ", f);
-			tex_num(f, rate, 2);
-			fputs("~m/s over the second half of the run, Fig.~\\ref{fig:rise-history})", f);
-		}
-		fputs(", averaged over the window our $h_1 - h_2 = $ ", f);
-	}
-	tex_num(f, jnum(jkey(r, "h1_minus_h2")), 3);
-	fputs("~m with $R_1 = $ ", f);
-	tex_num(f, jnum_any(r, (const char *const[]){"r1", "R1", "circle1_r", NULL}), 3);
-	fputs("~m and $R_2 = $ ", f);
-	tex_num(f, jnum_any(r, (const char *const[]){"r2", "R2", "circle2_r", NULL}), 3);
-	fputs("~m, giving $\\sigma = $ ", f);
-	tex_num(f, c->sigma[2], 3);
-	fputs("~N/m by Eq.~(14); the paper has $h_1 - h_2 = 0.54$~m, $R_1 = 0.06$~m, $R_2 = 0.30$~m, "
-	      "$\\sigma = 0.041$~N/m.", f);
+	fputs("Averaged over the window of the equilibrium rule, our ", f);
+	say_rise(f, c);
+	fputs(".", f);
 	macro_end(f);
 
 	/* the film's realisations: stress against energy, and the drops' energy route */

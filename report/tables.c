@@ -109,7 +109,7 @@ void write_checks(FILE *f, const struct ctx *c)
 			tex_text(f, name);
 			fputs("} & ", f);
 			tex_json(f, jkey(o, "value"));
-			double sd = jnum_any(o, (const char *const[]){"sd", "spread", NULL});
+			double sd = jnum(jkey(o, "spread"));
 			if (isfinite(sd) && sd > 0) {
 				fputs(" $\\pm$ ", f);
 				tex_num(f, sd, 2);

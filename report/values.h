@@ -113,6 +113,10 @@ void write_study(FILE *f, struct ctx *c);
 
 /* --- page one: against the paper, the consistency gate, the error bars (compare.c) --- */
 void write_compare(FILE *f, struct ctx *c);
+/* each paper benchmark against the paper, said once (compare.c): page one and the captions */
+void say_drop(FILE *f, const struct ctx *c);
+void say_pressure(FILE *f, const struct ctx *c);
+void say_rise(FILE *f, const struct ctx *c);
 
 /* --- the README's result at a glance, from the recorded gate and the paper (glance.c):
    a Markdown block on f; 0, or 1 with a message on stderr --- */

@@ -13,6 +13,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <json-c/json.h>
+
 #include "testutil.h"
 #include "vv.h"
 
@@ -595,6 +597,68 @@ static void test_table_guards(void **state)
 	free(t);
 }
 
+/* Against the paper: the drop's period against Eq. (12) at the paper's sigma, a length the
+   paper gives against ours of its name, the half-gap sigma against the paper's sigma, each
+   within [band] match_rel; no paper value, no entry; no match_rel, no verdict. */
+static void test_paper_match(void **state)
+{
+	(void)state;
+	struct mpf_error err = { 0 };
+	struct vv_table *paper = calloc(1, sizeof *paper);
+	assert_int_equal(vv_table_load(paper, tmp_write("paper.ini", "[droplet_oscillation]\nsigma = 0.044\n"
+							 "[capillary_rise]\nsigma = 0.041\nh1_minus_h2 = 0.54\n"
+							 "[band]\nmatch_rel = 0.10\n"), &err), MPF_OK);
+	struct vv_bench b[3];
+	memset(b, 0, sizeof b);
+	strcpy(b[0].name, "droplet_oscillation");
+	strcpy(b[0].method, "oscillation");
+	b[0].sigma = 0.1;
+	vv_put(&b[0], "period", 1.9);
+	vv_put(&b[0], "density", 1.0);
+	vv_put(&b[0], "radius_equivalent", 0.3);
+	strcpy(b[1].name, "capillary_rise");
+	strcpy(b[1].method, "menisci");
+	b[1].sigma = 0.082;
+	vv_put(&b[1], "h1_minus_h2", 0.60);
+	vv_put(&b[1], "sigma_half_gaps", 0.0415);
+	strcpy(b[2].name, "film");
+	strcpy(b[2].method, "film");
+	struct json_object *o[3];
+	for (int k = 0; k < 3; k++) {
+		o[k] = json_object_new_object();
+		vv_paper_match(o[k], &b[k], paper);
+	}
+	struct json_object *m, *x, *v;
+	assert_true(json_object_object_get_ex(o[0], "paper_match", &m) && json_object_object_get_ex(m, "period", &x));
+	assert_true(json_object_object_get_ex(x, "paper", &v));
+	assert_true(fabs(json_object_get_double(v) - vv_eq12_period(0.044, 1.0, 0.3)) < 1e-8);
+	assert_true(json_object_object_get_ex(x, "off", &v));
+	assert_true(fabs(json_object_get_double(v) - (1.9 / vv_eq12_period(0.044, 1.0, 0.3) - 1)) < 1e-8);
+	assert_true(json_object_object_get_ex(x, "matches", &v) && json_object_get_boolean(v));   /* -5.4 % */
+	assert_true(json_object_object_get_ex(o[0], "sigma_over_paper", &v));
+	assert_true(fabs(json_object_get_double(v) - 0.1 / 0.044) < 1e-8);
+	assert_true(json_object_object_get_ex(o[1], "paper_match", &m));
+	assert_true(json_object_object_get_ex(m, "h1_minus_h2", &x) && json_object_object_get_ex(x, "matches", &v));
+	assert_false(json_object_get_boolean(v));   /* +11 % */
+	assert_true(json_object_object_get_ex(m, "sigma_half_gaps", &x) && json_object_object_get_ex(x, "matches", &v));
+	assert_true(json_object_get_boolean(v));    /* +1.2 % */
+	assert_false(json_object_object_get_ex(o[2], "paper_match", &m));
+	assert_false(json_object_object_get_ex(o[2], "sigma_over_paper", &m));
+	/* without match_rel the comparison stands and the verdict is null */
+	assert_int_equal(vv_table_load(paper, tmp_write("paper.ini", "[droplet_oscillation]\nsigma = 0.044\n"), &err),
+			 MPF_OK);
+	json_object_put(o[0]);
+	o[0] = json_object_new_object();
+	vv_paper_match(o[0], &b[0], paper);
+	assert_true(json_object_object_get_ex(o[0], "paper_match", &m) && json_object_object_get_ex(m, "period", &x));
+	assert_true(json_object_object_get_ex(x, "matches", &v) && v == NULL);
+	for (int k = 0; k < 3; k++)
+		json_object_put(o[k]);
+	for (int k = 0; k < 3; k++)
+		free(b[k].it);
+	free(paper);
+}
+
 /* Regression: a gate line holds a new draw within k(nu) sqrt(se_rec^2 + se_new^2) of the
    recorded value; a reported line is shown and never fails the gate; an old-form or
    missing line fails; a passing check recorded as "pass" must keep passing; a failing
@@ -1074,6 +1138,7 @@ int main(void)
 		cmocka_unit_test(test_gate_k),
 		cmocka_unit_test_setup_teardown(test_case_end_window, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_gate, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_paper_match, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_row, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_menisci_rate, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_film_states, tmp_setup, tmp_teardown),

@@ -383,4 +383,13 @@ int vv_coverage_range(int g, const int *k, int q, double *lo, double *hi);
    estimate and a pooled row to out; *pooled = sqrt(sum chi2 / sum dof expect). */
 int vv_coverage(const char *const *paths, int g, FILE *out, double *pooled, struct mpf_error *err);
 
+/* results.json (vv_results.c): the benchmarks, checks, gate, theory, runs and provenance;
+   vv_paper_match adds sigma_over_paper and paper_match to a benchmark's object (our
+   quantities against the paper's, within paper.ini's [band] match_rel). */
+int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS],
+		     const int *nruns, const struct vv_bench *b, const struct vv_checks *ck, const struct vv_gate *g,
+		     const struct vv_theory *th, const struct vv_table *paper, const struct vv_table *gate,
+		     struct mpf_error *err);
+void vv_paper_match(struct json_object *j, const struct vv_bench *b, const struct vv_table *paper);
+
 #endif

@@ -235,6 +235,18 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	vv_put_array(b, "surface_energy_per_length", en, nr);
 	vv_put_array(b, "surface_energy_per_length_spread", ensd, nr);
 	vv_put_array(b, "surface_particles_per_length", ns, nr);
+	vv_put(b, "eq6_over_mech", fs6 || fsm || !(b->sigma > 0) ? NAN : f6.slope / b->sigma);
+	/* does P_mech R fall as the surface's density grows, over every pair of radii (a
+	   drop's stress follows the density its surface froze with, docs/findings.md)?
+	   1 monotonically, 0 not, NaN from fewer than three radii */
+	int up = 0, down = 0;
+	for (int i = 0; i < nr; i++)
+		for (int k = 0; k < nr; k++)
+			if (ns[k] > ns[i]) {
+				up += pmR[k] > pmR[i];
+				down += pmR[k] < pmR[i];
+			}
+	vv_put(b, "p_mech_R_falls_with_density", nr > 2 ? (down && !up) : NAN);
 	vv_put(b, "radii_settled", nset);
 	vv_put_array(b, "radii", R, nr);
 	vv_put_array(b, "p_in", p6, nr);
