@@ -37,7 +37,9 @@ void data_series_free(struct data_series *s);
    of names, then rows of comma-separated cells kept as text (no quoting: a cell holds
    no comma). '#' lines and blank lines are skipped; the first '#' line is kept in
    comment (a fixture says "SYNTHETIC" there). A short row is padded with "", a long
-   one is an error naming the line. --- */
+   one is an error naming the line, unless the last column's name ends in "..." (the
+   study's settling.csv, "P_in_R..."): that cell holds the rest of the row, commas and
+   all (such a table is read, not written). --- */
 struct data_text {
 	size_t n, ncol;                /* rows, columns */
 	char **name;                   /* column names */

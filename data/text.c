@@ -86,7 +86,11 @@ int data_text_read(const char *path, struct data_text *t, struct mpf_error *err)
 				st = mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
 			continue;
 		}
-		size_t k = split(line, cells, t->ncol);
+		/* a last column named "NAME..." holds the rest of the row */
+		const char *last = t->name[t->ncol - 1];
+		size_t ll = strlen(last);
+		int rest = ll > 3 && !strcmp(last + ll - 3, "...");
+		size_t k = split(line, cells, rest ? t->ncol - 1 : t->ncol);
 		if (k > t->ncol) {
 			st = mpf_fail(err, MPF_EIO, "%s:%ld: more cells than the header's %zu columns", path, lineno,
 				      t->ncol);

@@ -305,7 +305,8 @@ static void test_json(void **state)
 
 /* Tables with text cells (the study's methods.csv): read, written and read again is
    the same text; the first comment line is kept; a number reads as its double, a word
-   or "nan" as NaN; a short row is padded, a long one names its line. */
+   or "nan" as NaN; a short row is padded, a long one names its line unless the last
+   column is named "NAME...", which takes the rest of the row. */
 static void test_text_roundtrip(void **state)
 {
 	(void)state;
@@ -361,6 +362,15 @@ static void test_text_roundtrip(void **state)
 	p = tmp_write("long.csv", "model,status\npairwise,ok\ntm,failed,nan\n");
 	expect_error(data_text_read(p, &t, &err), &err, p, ":3: more cells than the header's 2 columns");
 	memset(&err, 0, sizeof err);
+	/* a last column "NAME..." takes the rest of a row (settling.csv's R:P pairs) */
+	p = tmp_write("rest.csv", "window_end,measure,P_in_R...\n2,Eq6,0.1:0.2,0.2:0.3,0.3:0.4\n4,virial\n");
+	assert_int_equal(data_text_read(p, &t, &err), MPF_OK);
+	assert_int_equal(t.n, 2);
+	assert_int_equal(t.ncol, 3);
+	assert_string_equal(data_text_get(&t, 0, 1), "Eq6");
+	assert_string_equal(data_text_get(&t, 0, 2), "0.1:0.2,0.2:0.3,0.3:0.4");
+	assert_string_equal(data_text_get(&t, 1, 2), "");
+	data_text_free(&t);
 	p = tmp_write("none.csv", "# only a comment\n");
 	expect_error(data_text_read(p, &t, &err), &err, p, ": empty file");
 }
