@@ -195,6 +195,10 @@ struct vv_tavg {
 	int settled;
 };
 int vv_time_average(const double *t, const double *y, size_t n, double t0, double t1, struct vv_tavg *a);
+/* dir/series.csv with the columns named in cols (an error naming a missing one, or fewer
+   than min_rows rows: 2 or 0); vv_series_cols: of a run, at least two rows */
+int vv_series_read(const char *dir, struct data_series *s, const char *const *names, const double **cols,
+		   int ncols, size_t min_rows, struct mpf_error *err);
 int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
 		   const double **cols, int ncols, struct mpf_error *err);
 FILE *vv_data_open(const char *datadir, const char *name, const char *suffix, struct mpf_error *err);

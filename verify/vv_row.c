@@ -94,18 +94,12 @@ int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_e
 	const struct case_params *c = &dc.c;
 	double l0 = c->l0, Lx = c->periodic_x[1] - c->periodic_x[0], M = run.fluid * c->mass;
 	struct data_series s;
-	snprintf(path, sizeof path, "%s/series.csv", dir);
-	if ((st = data_series_read(path, &s, err)))
-		return st;
 	const char *names[] = { "t", "ekin", "es", "ep", "etotal", "dmin", "px", "py", "xc", "yc", "rx", "ry",
 				"pixx", "piyy", "pm_int", "p_int" };
 	enum { T, EK, ES, EP, ET, DMIN, PX, PY, XC, YC, RX, RY, PIXX, PIYY, PM, P6, NCOL };
 	const double *col[NCOL];
-	for (int k = 0; k < NCOL; k++)
-		if (!(col[k] = data_series_col(&s, names[k]))) {
-			data_series_free(&s);
-			return mpf_fail(err, MPF_EIO, "%s: no column '%s'", path, names[k]);
-		}
+	if ((st = vv_series_read(dir, &s, names, col, NCOL, 0, err)))
+		return st;
 	size_t n = s.n;
 	int failed = strcmp(run.status, "ok") != 0 || !(fabs(run.t - c->t_end) <= 1e-6 * c->t_end);
 	const char *cause = strcmp(run.status, "ok") ? run_cause(run.message) : failed ? "short" : "none";

@@ -13,20 +13,26 @@
 #include "fit.h"
 #include "vv.h"
 
-int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
-		   const double **cols, int ncols, struct mpf_error *err)
+int vv_series_read(const char *dir, struct data_series *s, const char *const *names, const double **cols,
+		   int ncols, size_t min_rows, struct mpf_error *err)
 {
 	char path[700];
-	snprintf(path, sizeof path, "%s/series.csv", r->dir);
+	snprintf(path, sizeof path, "%s/series.csv", dir);
 	int st = data_series_read(path, s, err);
 	for (int k = 0; !st && k < ncols; k++)
 		if (!(cols[k] = data_series_col(s, names[k])))
 			st = mpf_fail(err, MPF_EIO, "%s: no column '%s'", path, names[k]);
-	if (!st && s->n < 2)
+	if (!st && s->n < min_rows)
 		st = mpf_fail(err, MPF_EIO, "%s: fewer than two rows", path);
 	if (st && s->col)
 		data_series_free(s);
 	return st;
+}
+
+int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
+		   const double **cols, int ncols, struct mpf_error *err)
+{
+	return vv_series_read(r->dir, s, names, cols, ncols, 2, err);
 }
 
 FILE *vv_data_open(const char *datadir, const char *name, const char *suffix, struct mpf_error *err)
