@@ -221,8 +221,8 @@ $(O)/study/film_states/none_s%/run.json: verify/film.ini reference/table1.ini $(
 	@rm -rf $(dir $@)
 	OMP_NUM_THREADS=1 $(RUN) $(B)/mpf verify/film.ini --out $(dir $@) --quiet --set perturb=1e-09 --set seed=$* --set t_end=10 --set settle_until=0
 .PHONY: study-film-states
-study-film-states: $(FILM_STATES)
-	@sh verify/study/film_states.sh $(O)/study/film_states
+study-film-states: $(FILM_STATES) $(B)/vv
+	@sh verify/study/film_states.sh $(B) $(O)/study/film_states
 # the drops' states: the R = 0.3 drop of the capillary-pressure benchmark, seeds 1
 # to 9 (1 to 3 are make verify's), about 300 s each
 DROP_STATE_SEEDS := 1 2 3 4 5 6 7 8 9
@@ -231,8 +231,8 @@ $(O)/study/drop_states/R0.3_s%/run.json: verify/capillary_pressure.ini reference
 	@rm -rf $(dir $@)
 	OMP_NUM_THREADS=1 $(RUN) $(B)/mpf verify/capillary_pressure.ini --out $(dir $@) --quiet --set perturb=1e-09 --set seed=$* --set fluid_disk=0,0,0.3
 .PHONY: study-drop-states
-study-drop-states: $(DROP_STATES)
-	@sh verify/study/drop_states.sh $(O)/study/drop_states
+study-drop-states: $(DROP_STATES) $(B)/vv
+	@sh verify/study/drop_states.sh $(B) $(O)/study/drop_states
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
 study-settling: $(B)/mpf
 	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling

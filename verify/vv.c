@@ -27,6 +27,7 @@ static void usage(FILE *f)
 		"                [--uref U] [--esigma S] | vv row --header\n"
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
 		"       vv methods OUT [--starts N | --no-theory]\n"
+		"       vv states film|drop DIR\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark.\n"
@@ -55,6 +56,12 @@ static void usage(FILE *f)
 		"       stress and energy, solver/theory.c, from N starts of the minimiser, default 6)\n"
 		"       with err_theory = |sigma / stress - 1| (verify/vv_methods.c); --no-theory leaves\n"
 		"       those columns nan.\n"
+		"states  the study's film or drop states (make study-film-states, study-drop-states): one row per\n"
+		"       run folder of DIR (film: DIR/<protocol>_s<seed>, stress and energy per length L_x of its\n"
+		"       case over [1.5, 2.5] and the last 1.0, surface particles per face of final.vtk; drop:\n"
+		"       DIR/R<R>_s<seed>, n_surf, P_mech R and energy per length over the last 1.0, R from N and\n"
+		"       the case's l0) into DIR/film_states.csv or drop_states.csv, and a summary per protocol or\n"
+		"       surface count into the .txt beside it and to stdout (verify/vv_states.c).\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
@@ -475,6 +482,8 @@ int main(int argc, char **argv)
 		return row_main(argc, argv);
 	if (!strcmp(argv[1], "coverage"))
 		return coverage_main(argc, argv);
+	if (!strcmp(argv[1], "states"))
+		return vv_states_main(argc, argv);
 	if (!strcmp(argv[1], "methods")) {
 		int starts = 6;
 		const char *dir = NULL;
@@ -510,7 +519,7 @@ int main(int argc, char **argv)
 	}
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage or methods)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods or states)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";

@@ -3,7 +3,8 @@
    generic runner plans the solver runs as make targets, and one judge reads the run
    folders, estimates sigma with the benchmark's method, runs the checks and applies
    the gate. Library functions return MPF_OK or an MPF_E* code with a message in a
-   struct mpf_error (solver/status.h); only verify/vv.c's main() prints and exits. */
+   struct mpf_error (solver/status.h); only verify/vv.c's main() and the commands it
+   hands over to (the *_main functions) print and decide exit statuses. */
 #ifndef VV_H
 #define VV_H
 
@@ -365,6 +366,14 @@ extern const char vv_row_header[];
 extern const char vv_methods_header[];
 int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err);
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
+
+/* --- the states of the study's films and drops (vv_states.c) --- */
+/* DIR/film_states.csv (film) or DIR/drop_states.csv from the run folders in DIR, the
+   summary of the table into DIR/film_states.txt or drop_states.txt and to summary; the
+   run folders read in *nruns. */
+int vv_states(const char *dir, int film, FILE *summary, size_t *nruns, struct mpf_error *err);
+/* the command vv states (arguments from argv[2]): messages, exit status */
+int vv_states_main(int argc, char **argv);
 
 /* --- are the errors of record right? (vv_coverage.c) --- */
 #define VV_COVERAGE_MAX 16

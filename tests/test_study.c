@@ -1,0 +1,210 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The study's analyses on small synthetic run folders whose answers are known: the
+   film and drop states (vv states, verify/vv_states.c).
+   The folders' lengths differ from the protocol's (a film of width 0.2, a drop with
+   l0 = 0.02), so an analysis that fixed L_x = 0.4 or l0^2 = 1e-4 fails here. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "testutil.h"
+#include "vv.h"
+
+static const char *path_in(const char *dir, const char *name)
+{
+	static char p[512];
+	snprintf(p, sizeof p, "%s/%s/%s", tmp_dir(), dir, name);
+	return p;
+}
+
+static void write_file(const char *dir, const char *name, const char *text)
+{
+	char d[512];
+	snprintf(d, sizeof d, "%s/%s", tmp_dir(), dir);
+	assert_int_equal(vv_mkdirs(d), 0);
+	FILE *f = fopen(path_in(dir, name), "w");
+	assert_non_null(f);
+	fputs(text, f);
+	fclose(f);
+}
+
+static void run_json(const char *dir, const char *status, double wall, long fluid)
+{
+	char text[512];
+	snprintf(text, sizeof text, "{\n  \"name\": \"x\",\n  \"status\": \"%s\",\n  \"message\": \"\",\n"
+		 "  \"wall_s\": %.4f,\n  \"particles\": %ld,\n  \"fluid\": %ld,\n  \"t\": 3\n}\n", status, wall, fluid,
+		 fluid);
+	write_file(dir, "run.json", text);
+}
+
+static char *slurp(const char *path)
+{
+	static char buf[8192];
+	FILE *f = fopen(path, "r");
+	assert_non_null(f);
+	size_t n = fread(buf, 1, sizeof buf - 1, f);
+	fclose(f);
+	buf[n] = 0;
+	return buf;
+}
+
+/* the film's stress per length, 0.05 + 0.01 t + off, from pixx; energy per length 0.06 */
+#define FILM_LX 0.2
+static void film_series(const char *dir, double off)
+{
+	char *text = malloc(1 << 16);
+	assert_non_null(text);
+	size_t at = (size_t)snprintf(text, 1 << 16, "t,pixx,piyy,es,ep\n");
+	for (int q = 0; q <= 300; q++) {
+		double t = 0.01 * q, s = 0.05 + 0.01 * t + off;
+		at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,%.12g,0,%.12g,%.12g\n", t, -s * 2 * FILM_LX,
+				       0.75 * 0.06 * 2 * FILM_LX, 0.25 * 0.06 * 2 * FILM_LX);
+	}
+	write_file(dir, "series.csv", text);
+	free(text);
+}
+
+/* ten particles at y = 0 .. 9 (mean 4.5), the surface flag on those at y in bottom and top */
+static void film_vtk(const char *dir, int nbottom, int ntop)
+{
+	double x[10], y[10], surf[10];
+	for (int i = 0; i < 10; i++) {
+		x[i] = 0.01 * i;
+		y[i] = i;
+		surf[i] = i < nbottom || i >= 10 - ntop;
+	}
+	struct data_snap s = { .t = 3, .step = 3000, .n = 10, .x = x, .y = y, .nfield = 1 };
+	snprintf(s.fname[0], sizeof s.fname[0], "surface");
+	s.ncomp[0] = 1;
+	s.f[0] = surf;
+	struct mpf_error err = { 0 };
+	assert_int_equal(data_snap_write(path_in(dir, "final.vtk"), &s, "test", &err), MPF_OK);
+}
+
+static void film_run(const char *dir, double off, int nbottom, int ntop)
+{
+	run_json(dir, "ok", 10.0, 10);
+	write_file(dir, "case.txt", TABLE1 "fluid_rect = 0 0 0.2 0.3\nperiodic_x = 0 0.2\nt_end = 3\n");
+	film_series(dir, off);
+	film_vtk(dir, nbottom, ntop);
+}
+
+/* vv states on the folder tmp/sub: its summary (malloc'd) and its table in t */
+static char *states_of(const char *sub, int film, size_t runs, struct data_text *t)
+{
+	char dir[512], *out = NULL;
+	size_t len = 0, n = 0;
+	snprintf(dir, sizeof dir, "%s/%s", tmp_dir(), sub);
+	FILE *sum = open_memstream(&out, &len);
+	assert_non_null(sum);
+	struct mpf_error err = { 0 };
+	assert_int_equal(vv_states(dir, film, sum, &n, &err), MPF_OK);
+	fclose(sum);
+	assert_int_equal(n, runs);
+	assert_int_equal(data_text_read(path_in(sub, film ? "film_states.csv" : "drop_states.csv"), t, &err), MPF_OK);
+	assert_int_equal(t->n, runs);
+	print_message("%s", out);
+	return out;
+}
+
+/* vv states film: the windows' means with the case's L_x, the faces split at the mean
+   y, folders without final.vtk left out, and the summary per protocol from the table */
+static void test_film_states(void **state)
+{
+	(void)state;
+	film_run("fs/settle_s1", 0.0, 2, 1);
+	film_run("fs/settle_s2", 0.002, 2, 2);
+	film_run("fs/none_s1", 0.01, 3, 3);
+	write_file("fs/settle_s3", "run.json", "{}\n");   /* no series.csv, no final.vtk: skipped */
+	struct data_text t;
+	char *out = states_of("fs", 1, 3, &t);
+	const double off[3] = { 0.01, 0.0, 0.002 };   /* glob order: none_s1, settle_s1, settle_s2 */
+	const int faces[3][2] = { { 3, 3 }, { 1, 2 }, { 2, 2 } };
+	for (size_t r = 0; r < 3; r++) {
+		assert_string_equal(data_text_get(&t, r, 0), r ? "settle" : "none");
+		assert_string_equal(data_text_get(&t, r, 1), r == 2 ? "2" : "1");
+		assert_true(data_text_num(&t, r, data_text_col(&t, "t_end")) == 3);
+		/* the stress rises as 0.01 t: its means over [1.5, 2.5] and [2, 3] */
+		assert_true(fabs(data_text_num(&t, r, data_text_col(&t, "stress_1.5_2.5")) - (0.07 + off[r])) < 1e-6);
+		assert_true(fabs(data_text_num(&t, r, data_text_col(&t, "stress_last1")) - (0.075 + off[r])) < 1e-6);
+		assert_true(fabs(data_text_num(&t, r, data_text_col(&t, "energy_last1")) - 0.06) < 1e-6);
+		assert_true(data_text_num(&t, r, data_text_col(&t, "surface_top")) == faces[r][0]);
+		assert_true(data_text_num(&t, r, data_text_col(&t, "surface_bottom")) == faces[r][1]);
+	}
+	data_text_free(&t);
+	/* settle: stress 0.075 and 0.077 (sd 0.001 sqrt 2); its faces have 1, 2, 2 and 2 */
+	char want[1024];
+	double m = 0.076, sd = sqrt(2 * 0.001 * 0.001);
+	snprintf(want, sizeof want,
+		 "none (1 runs): stress over the last 1.0 %.4f, sd 0.0000, se 0.0000; energy 0.06000, sd 0.00000; faces: 2 "
+		 "with 3 surface particles\n"
+		 "settle (2 runs): stress over the last 1.0 %.4f, sd %.4f, se %.4f; energy 0.06000, sd 0.00000; faces: 1 "
+		 "with 1 surface particles 3 with 2 surface particles\n",
+		 0.085, m, sd, sd / sqrt(2));
+	assert_string_equal(out, want);
+	assert_string_equal(slurp(path_in("fs", "film_states.txt")), want);
+	free(out);
+	/* a film folder whose case is not periodic is an error that names it */
+	write_file("fs/settle_s1", "case.txt", TABLE1 "fluid_rect = 0 0 0.2 0.3\nt_end = 3\n");
+	char dir[512];
+	snprintf(dir, sizeof dir, "%s/fs", tmp_dir());
+	struct mpf_error err = { 0 };
+	assert_int_not_equal(vv_states(dir, 1, stdout, NULL, &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "settle_s1/case.txt"));
+}
+
+/* vv states drop: R = sqrt(N l0^2 / pi) with the case's l0, the last 1.0, the summary
+   per surface count */
+static void test_drop_states(void **state)
+{
+	(void)state;
+	const long N = 300;
+	const double l0 = 0.02, R = sqrt(N * l0 * l0 / M_PI), L = 2 * M_PI * R;
+	for (int k = 0; k < 2; k++) {
+		char dir[64];
+		snprintf(dir, sizeof dir, "ds/R0.2_s%d", k + 1);
+		run_json(dir, "ok", 5.0, N);
+		write_file(dir, "case.txt", "dt = 0.001\nl0 = 0.02\nmass = 0.0004\nmu = 1e-10\nre = 0.03\nres = 0.064\n"
+					    "a = 0.01\ntable1_kappa = 100\ntable1_lambda = 10000\nfluid_disk = 0 0 0.2\n"
+					    "t_end = 3\n");
+		char *text = malloc(1 << 16);
+		assert_non_null(text);
+		size_t at = (size_t)snprintf(text, 1 << 16, "t,n_surf,pm_int,es,ep\n");
+		/* before t = 2 other values, which the last 1.0 leaves out */
+		for (int q = 0; q <= 300; q++)
+			at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,%d,%g,%g,%g\n", 0.01 * q,
+					       q < 200 ? 10 : 60 + 2 * k, q < 200 ? 9.0 : 0.5 + 0.1 * k, 0.03, 0.01);
+		write_file(dir, "series.csv", text);
+		free(text);
+	}
+	struct data_text t;
+	char *out = states_of("ds", 0, 2, &t);
+	for (size_t r = 0; r < 2; r++) {
+		assert_true(data_text_num(&t, r, 1) == 60 + 2 * (int)r);
+		assert_true(fabs(data_text_num(&t, r, 2) - (60 + 2 * (int)r) / L) < 1e-5 * (60 / L));
+		assert_true(fabs(data_text_num(&t, r, 3) - (0.5 + 0.1 * (int)r) * R) < 1e-5 * R);
+		assert_true(fabs(data_text_num(&t, r, 4) - 0.04 / L) < 1e-5 * 0.04 / L);
+	}
+	data_text_free(&t);
+	char want[512];
+	snprintf(want, sizeof want,
+		 "n_surf 60 (%.2f /m, 1 runs): P_mech R %.4f, sd 0.0000; energy per length %.5f\n"
+		 "n_surf 62 (%.2f /m, 1 runs): P_mech R %.4f, sd 0.0000; energy per length %.5f\n",
+		 60 / L, 0.5 * R, 0.04 / L, 62 / L, 0.6 * R, 0.04 / L);
+	assert_string_equal(out, want);
+	free(out);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test_setup_teardown(test_film_states, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_drop_states, tmp_setup, tmp_teardown),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
