@@ -170,7 +170,8 @@ test-needs: $(B)/report-values
 
 # --- study ---
 # `make study`: the reproduction study, one target per variant so that
-# `make -j2 study` runs them side by side; out/study/study.csv and study.tex collect them.
+# `make -j2 study` runs them side by side; out/study/study.csv, adoption.csv (the adoption
+# rule's verdicts) and study.tex collect them.
 STUDY_VARIANTS := default implicit_strain full_implicit self_term literal_N0 ps_clip \
                   unclipped_strain reading_S reading_S_full jitter dt_quarter full_implicit_N0 \
                   dt_double dt_x4 full_implicit_dt_x4 res_below_re res_wide self_term_S_full \
@@ -200,7 +201,7 @@ STUDY_full_implicit_dt_x4 := integrator=full_implicit dt=0.004
 STUDY_res_below_re     := res=0.012
 STUDY_res_wide         := res=0.045
 STUDY_ROWS := $(STUDY_VARIANTS:%=$(O)/study/%/row.csv)
-$(O)/study/%/row.csv: verify/study/study.sh verify/study/film.ini verify/study/drop.ini reference/table1.ini $(B)/mpf
+$(O)/study/%/row.csv: verify/study/study.sh verify/study/film.ini verify/study/drop.ini reference/table1.ini $(B)/mpf $(B)/vv
 	@echo "study: $* ($(STUDY_$*))"
 	@RUN="$(RUN)" sh verify/study/study.sh variant $* "$(STUDY_$*)" $(B) $(O)/study
 # hypothesis 6: period against amplitude (uses the harness's oscillation fit)
@@ -252,8 +253,8 @@ $(O)/study/methods.csv: $(O)/study/methods/calibration.csv $(METHODS_ROWS) $(B)/
 study-methods: $(O)/study/methods.csv
 # the longest serial chains first (amplitude: three runs in turn; the calibration), so
 # that make -j2 fills the other slot with the many short runs
-study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) verify/study/study_tex.sh
-	@sh verify/study/study.sh table $(O)/study
+study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) $(B)/vv $(B)/report-values
+	@sh verify/study/study.sh table $(B) $(O)/study
 	@mkdir -p $(O)/report && cp $(O)/study/study.tex $(O)/report/study.tex
 	@column -s, -t < $(O)/study/study.csv | cut -c1-200
 # --- end study ---

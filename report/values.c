@@ -10,6 +10,7 @@
    Anything missing (no results.json, a key absent or null, no run folder) becomes
    "n/a" or a have_* = 0 flag and a visible note: the report must build from any state.
    Usage: report-values [--out DIR] [--table FILE]; DIR defaults to $REPORT_OUT or "out".
+   --glance and --reproduction print, instead, the README's block and the study's study.tex.
    This file is the command; values.h says which file does what. */
 #include <errno.h>
 #include <stdlib.h>
@@ -22,12 +23,16 @@ static void usage(FILE *f)
 {
 	fputs("usage: report-values [--out DIR] [--table FILE]\n"
 	      "       report-values --glance [--gate FILE] [--paper FILE]\n"
+	      "       report-values --reproduction ADOPTION.csv\n"
 	      "Reads DIR/results.json, DIR/runs/<case>/<variant>/ and the Table 1 file (default\n"
 	      "reference/table1.ini) and writes DIR/report/values.tex (LaTeX macros) and\n"
 	      "DIR/figures/data/ (select.sh, *.gp, *.dat, fig1.vtk) for figures/figures.sh.\n"
 	      "DIR defaults to $REPORT_OUT, else 'out'. Missing inputs become n/a, never an error.\n"
 	      "--glance prints the README's result at a glance, a Markdown block, from the recorded\n"
-	      "values of the gate file (default reference/gate.ini) and the paper's (reference/paper.ini).\n", f);
+	      "values of the gate file (default reference/gate.ini) and the paper's (reference/paper.ini).\n"
+	      "--reproduction prints study.tex, the section \"Reproducing the paper\": the reproduction\n"
+	      "study's table and conclusions from ADOPTION.csv (vv adopt) and the amplitude/ and settling/\n"
+	      "experiments beside it (make study).\n", f);
 }
 
 int main(int argc, char **argv)
@@ -37,11 +42,14 @@ int main(int argc, char **argv)
 	const char *table = "reference/table1.ini";
 	const char *gate = "reference/gate.ini", *paper = "reference/paper.ini";
 	int glance = 0;
+	const char *repro = NULL;
 	for (int i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
 			out = argv[++i];
 		else if (strcmp(argv[i], "--glance") == 0)
 			glance = 1;
+		else if (strcmp(argv[i], "--reproduction") == 0 && i + 1 < argc)
+			repro = argv[++i];
 		else if (strcmp(argv[i], "--gate") == 0 && i + 1 < argc)
 			gate = argv[++i];
 		else if (strcmp(argv[i], "--paper") == 0 && i + 1 < argc)
@@ -59,6 +67,8 @@ int main(int argc, char **argv)
 	}
 	if (glance)
 		return write_glance(stdout, gate, paper);
+	if (repro)
+		return write_reproduction(stdout, repro);
 	sfmt(c.out, sizeof c.out, "%s", out && *out ? out : "out");
 	sfmt(c.table, sizeof c.table, "%s", table);
 	sfmt(c.data, sizeof c.data, "%s/figures/data", c.out);

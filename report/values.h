@@ -110,6 +110,11 @@ void write_sentences(FILE *f, struct ctx *c);
    OUT/study/methods.csv and calibration.csv (study.c) --- */
 void write_study(FILE *f, struct ctx *c);
 
+/* --- study.tex, the reproduction study's table and conclusions, from OUT/study/adoption.csv
+   (vv adopt) and the amplitude/ and settling/ experiments beside it (reproduction.c): 0, or 1
+   with a message on stderr --- */
+int write_reproduction(FILE *f, const char *adoption);
+
 /* --- page one: against the paper, the consistency gate, the error bars (compare.c) --- */
 void write_compare(FILE *f, struct ctx *c);
 

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The study's analyses on small synthetic run folders whose answers are known: the
-   film and drop states (vv states, verify/vv_states.c).
+   film and drop states (vv states, verify/vv_states.c), a variant's row of the
+   reproduction study and the adoption rule (vv variant, vv adopt, verify/vv_adopt.c).
    The folders' lengths differ from the protocol's (a film of width 0.2, a drop with
    l0 = 0.02), so an analysis that fixed L_x = 0.4 or l0^2 = 1e-4 fails here. */
 #include <setjmp.h>
@@ -200,11 +201,123 @@ static void test_drop_states(void **state)
 	free(out);
 }
 
+/* one run of a variant: etotal rises by 0.002 at t = 0.5 over emech(0) = 0.1, dmin dips
+   to 0.6 at t = 1; per length the stress is 0.1 + off, the energy 0.065; the drop's
+   pressures 1, 2, 3 */
+static void variant_run(const char *dir, const char *status, double t_end, double off, int film)
+{
+	run_json(dir, status, 12.5, 314);
+	write_file(dir, "case.txt", film ? TABLE1 "fluid_rect = 0 0 0.2 0.3\nperiodic_x = 0 0.2\nt_end = 2\n"
+					 : TABLE1 "fluid_disk = 0 0 0.1\nt_end = 2\n");
+	char *text = malloc(1 << 17);
+	assert_non_null(text);
+	size_t at = (size_t)snprintf(text, 1 << 17, "t,etotal,emech,dmin,es,ep,piyy,pixx,p_int,pm_int,p_layer\n");
+	for (int q = 0; q <= (int)lround(t_end * 100); q++) {
+		double t = 0.01 * q;
+		at += (size_t)snprintf(text + at, (1 << 17) - at, "%g,%g,0.1,%g,%.12g,%.12g,0,%.12g,1,2,3\n", t,
+				       q == 50 ? 0.102 : q > 50 ? 0.1005 : 0.1, q == 100 ? 0.6 : 0.9,
+				       0.05 * 2 * FILM_LX, 0.015 * 2 * FILM_LX, -(0.1 + off) * 2 * FILM_LX);
+	}
+	write_file(dir, "series.csv", text);
+	free(text);
+}
+
+static char *row_of(const char *dir, const char *name, const char *sets)
+{
+	static char line[1024];
+	char d[512];
+	snprintf(d, sizeof d, "%s/%s", tmp_dir(), dir);
+	FILE *f = fmemopen(line, sizeof line, "w");
+	struct mpf_error err = { 0 };
+	assert_int_equal(vv_variant_row(d, name, sets, f, &err), MPF_OK);
+	fclose(f);
+	return line;
+}
+
+/* vv variant: the film per length of its case's L_x, the drop times R = sqrt(N l0^2 /
+   pi), the rise and dmin; a failed run is named in the settings, a short one has no
+   measures */
+static void test_variant_row(void **state)
+{
+	(void)state;
+	variant_run("sv/a/film", "ok", 2, 0.0, 1);
+	variant_run("sv/a/drop", "ok", 2, 0.0, 0);
+	double R = sqrt(314 * 1e-4 / M_PI);
+	char want[1024];
+	snprintf(want, sizeof want, "a,\"dt=0.002\",0.065,0.1,%.5g,%.5g,%.5g,0.02,0.02,0.6,0.6,25\n", R, 2 * R, 3 * R);
+	assert_string_equal(row_of("sv/a", "a", "dt=0.002"), want);
+	/* a failed drop, and a film shorter than 1.0 */
+	variant_run("sv/b/film", "ok", 0.9, 0.0, 1);
+	variant_run("sv/b/drop", "failed", 2, 0.0, 0);
+	snprintf(want, sizeof want, "b,\" drop failed;\",nan,nan,%.5g,%.5g,%.5g,nan,0.02,nan,0.6,25\n", R, 2 * R, 3 * R);
+	assert_string_equal(row_of("sv/b", "b", ""), want);
+	/* no film folder at all (mpf refused its case): failed, no measures, the drop's wall */
+	variant_run("sv/c/drop", "ok", 2, 0.0, 0);
+	snprintf(want, sizeof want, "c,\"x=1 film failed;\",nan,nan,%.5g,%.5g,%.5g,nan,0.02,nan,0.6,12.5\n", R, 2 * R,
+		 3 * R);
+	assert_string_equal(row_of("sv/c", "c", "x=1"), want);
+}
+
+/* vv adopt: the budget below 1% of E_mech(0) in both runs (strictly), no pair closer
+   than 0.5 l0 in either, a candidate only when the runs ran, and the drop's virial
+   against the film's stress */
+static void test_adopt(void **state)
+{
+	(void)state;
+	char study[512], out[512];
+	snprintf(study, sizeof study, "%s/study.csv", tmp_dir());
+	snprintf(out, sizeof out, "%s/adoption.csv", tmp_dir());
+	FILE *f = fopen(study, "w");
+	assert_non_null(f);
+	fprintf(f, "%s\n", vv_variant_header);
+	fputs("default,\"\",0.065,0.1,0.2,0.12,0.9,9.9,7.9,0.71,0.70,41\n"
+	      "full,\"integrator=full_implicit\",0.065,0.1,0.19,0.11,0.91,0,0.0099,0.5,0.77,150\n"
+	      "edge,\"a=1\",0.065,0.1,0.19,0.11,0.91,0.01,0,0.77,0.77,150\n"
+	      "close,\"b=1\",0.065,0.1,0.19,0.11,0.91,0,0,0.77,0.49,150\n"
+	      "broke,\"c=1 drop failed;\",0.065,0.1,nan,nan,nan,0,nan,0.77,nan,3\n",
+	      f);
+	fclose(f);
+	struct mpf_error err = { 0 };
+	size_t n = 0;
+	assert_int_equal(vv_adopt(study, out, &n, &err), MPF_OK);
+	assert_int_equal(n, 5);
+	struct data_text t;
+	assert_int_equal(data_text_read(out, &t, &err), MPF_OK);
+	int cs = data_text_col(&t, "state"), cb = data_text_col(&t, "budget_ok"), cc = data_text_col(&t, "no_clustering"),
+	    ca = data_text_col(&t, "candidate"), cp = data_text_col(&t, "virial_vs_film_pct");
+	assert_true(cs > 0 && cb > 0 && cc > 0 && ca > 0 && cp > 0);
+	const char *want[5][4] = { { "runs", "no", "yes", "no" },
+				   { "runs", "yes", "yes", "yes" },
+				   { "runs", "no", "yes", "no" },
+				   { "runs", "yes", "no", "no" },
+				   { "fails", "no", "no", "no" } };
+	for (size_t r = 0; r < 5; r++) {
+		assert_string_equal(data_text_get(&t, r, cs), want[r][0]);
+		assert_string_equal(data_text_get(&t, r, cb), want[r][1]);
+		assert_string_equal(data_text_get(&t, r, cc), want[r][2]);
+		assert_string_equal(data_text_get(&t, r, ca), want[r][3]);
+	}
+	assert_string_equal(data_text_get(&t, 1, data_text_col(&t, "settings")), "integrator=full_implicit");
+	assert_true(fabs(data_text_num(&t, 0, cp) - 20) < 1e-9);
+	assert_true(fabs(data_text_num(&t, 1, cp) - 10) < 1e-9);
+	assert_true(isnan(data_text_num(&t, 4, cp)));
+	data_text_free(&t);
+	/* a study.csv without the rule's columns is an error that names the column */
+	f = fopen(study, "w");
+	assert_non_null(f);
+	fputs("variant,settings\ndefault,\"\"\n", f);
+	fclose(f);
+	assert_int_not_equal(vv_adopt(study, out, &n, &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "film_stress"));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(test_film_states, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_drop_states, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_variant_row, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_adopt, tmp_setup, tmp_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -27,7 +27,8 @@ static void usage(FILE *f)
 		"                [--uref U] [--esigma S] | vv row --header\n"
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
 		"       vv methods OUT [--starts N | --no-theory]\n"
-		"       vv states film|drop DIR\n"
+		"       vv states film|drop DIR | vv variant DIR NAME SETTINGS | vv variant --header\n"
+		"       vv adopt STUDY.csv OUT.csv\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark.\n"
@@ -62,6 +63,13 @@ static void usage(FILE *f)
 		"       DIR/R<R>_s<seed>, n_surf, P_mech R and energy per length over the last 1.0, R from N and\n"
 		"       the case's l0) into DIR/film_states.csv or drop_states.csv, and a summary per protocol or\n"
 		"       surface count into the .txt beside it and to stdout (verify/vv_states.c).\n"
+		"variant  one row of the reproduction study's study.csv (make study) for the variant folder DIR\n"
+		"       (DIR/film, DIR/drop): the film's energy and stress per length, the drop's P R (Eq. (6),\n"
+		"       virial, layer), each run's energy rise and dmin, over the last 1.0; --header: the columns.\n"
+		"adopt  study.csv with docs/model.md's adoption rule per variant (state, budget_ok: rise below\n"
+		"       1%% of E_mech(0) in both runs, no_clustering: dmin >= 0.5 l0 in both, candidate) and the\n"
+		"       drop's virial against the film's stress in percent, into OUT.csv (verify/vv_adopt.c);\n"
+		"       report-values --reproduction OUT.csv typesets it.\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
@@ -484,6 +492,10 @@ int main(int argc, char **argv)
 		return coverage_main(argc, argv);
 	if (!strcmp(argv[1], "states"))
 		return vv_states_main(argc, argv);
+	if (!strcmp(argv[1], "variant"))
+		return vv_variant_main(argc, argv);
+	if (!strcmp(argv[1], "adopt"))
+		return vv_adopt_main(argc, argv);
 	if (!strcmp(argv[1], "methods")) {
 		int starts = 6;
 		const char *dir = NULL;
@@ -519,7 +531,7 @@ int main(int argc, char **argv)
 	}
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods or states)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods, states, variant or adopt)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";

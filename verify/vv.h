@@ -367,6 +367,20 @@ extern const char vv_methods_header[];
 int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err);
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
 
+/* --- the reproduction study's rows and the adoption rule (vv_adopt.c) --- */
+#define VV_ADOPT_RISE 0.01   /* the budget: E_mech + dissipated rises by less than this of E_mech(0) */
+extern const char vv_variant_header[];
+/* The study.csv row of the variant folder dir (dir/film, dir/drop) named name and run
+   with settings, to out. */
+int vv_variant_row(const char *dir, const char *name, const char *settings, FILE *out, struct mpf_error *err);
+/* study.csv with the adoption rule's verdicts (the columns vv_adopt_columns) to out;
+   the rows written in *nrows. */
+extern const char *const vv_adopt_columns[];
+int vv_adopt(const char *study, const char *out, size_t *nrows, struct mpf_error *err);
+/* the commands vv variant and vv adopt (arguments from argv[2]): messages, exit status */
+int vv_variant_main(int argc, char **argv);
+int vv_adopt_main(int argc, char **argv);
+
 /* --- the states of the study's films and drops (vv_states.c) --- */
 /* DIR/film_states.csv (film) or DIR/drop_states.csv from the run folders in DIR, the
    summary of the table into DIR/film_states.txt or drop_states.txt and to summary; the
