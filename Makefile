@@ -170,7 +170,8 @@ test-needs: $(B)/report-values
 
 # --- study ---
 # `make study`: the reproduction study, one target per variant so that
-# `make -j2 study` runs them side by side; out/study/study.csv and study.tex collect them.
+# `make -j2 study` runs them side by side; out/study/study.csv, adoption.csv (the adoption
+# rule's verdicts) and study.tex collect them.
 STUDY_VARIANTS := default implicit_strain full_implicit self_term literal_N0 ps_clip \
                   unclipped_strain reading_S reading_S_full jitter dt_quarter full_implicit_N0 \
                   dt_double dt_x4 full_implicit_dt_x4 res_below_re res_wide self_term_S_full \
@@ -200,7 +201,7 @@ STUDY_full_implicit_dt_x4 := integrator=full_implicit dt=0.004
 STUDY_res_below_re     := res=0.012
 STUDY_res_wide         := res=0.045
 STUDY_ROWS := $(STUDY_VARIANTS:%=$(O)/study/%/row.csv)
-$(O)/study/%/row.csv: verify/study/study.sh verify/study/film.ini verify/study/drop.ini reference/table1.ini $(B)/mpf
+$(O)/study/%/row.csv: verify/study/study.sh verify/study/film.ini verify/study/drop.ini reference/table1.ini $(B)/mpf $(B)/vv
 	@echo "study: $* ($(STUDY_$*))"
 	@RUN="$(RUN)" sh verify/study/study.sh variant $* "$(STUDY_$*)" $(B) $(O)/study
 # hypothesis 6: period against amplitude (uses the harness's oscillation fit)
@@ -221,8 +222,8 @@ $(O)/study/film_states/none_s%/run.json: verify/film.ini reference/table1.ini $(
 	@rm -rf $(dir $@)
 	OMP_NUM_THREADS=1 $(RUN) $(B)/mpf verify/film.ini --out $(dir $@) --quiet --set perturb=1e-09 --set seed=$* --set t_end=10 --set settle_until=0
 .PHONY: study-film-states
-study-film-states: $(FILM_STATES)
-	@sh verify/study/film_states.sh $(O)/study/film_states
+study-film-states: $(FILM_STATES) $(B)/vv
+	@sh verify/study/film_states.sh $(B) $(O)/study/film_states
 # the drops' states: the R = 0.3 drop of the capillary-pressure benchmark, seeds 1
 # to 9 (1 to 3 are make verify's), about 300 s each
 DROP_STATE_SEEDS := 1 2 3 4 5 6 7 8 9
@@ -231,8 +232,8 @@ $(O)/study/drop_states/R0.3_s%/run.json: verify/capillary_pressure.ini reference
 	@rm -rf $(dir $@)
 	OMP_NUM_THREADS=1 $(RUN) $(B)/mpf verify/capillary_pressure.ini --out $(dir $@) --quiet --set perturb=1e-09 --set seed=$* --set fluid_disk=0,0,0.3
 .PHONY: study-drop-states
-study-drop-states: $(DROP_STATES)
-	@sh verify/study/drop_states.sh $(O)/study/drop_states
+study-drop-states: $(DROP_STATES) $(B)/vv
+	@sh verify/study/drop_states.sh $(B) $(O)/study/drop_states
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
 study-settling: $(B)/mpf
 	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling
@@ -252,8 +253,8 @@ $(O)/study/methods.csv: $(O)/study/methods/calibration.csv $(METHODS_ROWS) $(B)/
 study-methods: $(O)/study/methods.csv
 # the longest serial chains first (amplitude: three runs in turn; the calibration), so
 # that make -j2 fills the other slot with the many short runs
-study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) verify/study/study_tex.sh
-	@sh verify/study/study.sh table $(O)/study
+study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) $(B)/vv $(B)/report-values
+	@sh verify/study/study.sh table $(B) $(O)/study
 	@mkdir -p $(O)/report && cp $(O)/study/study.tex $(O)/report/study.tex
 	@column -s, -t < $(O)/study/study.csv | cut -c1-200
 # --- end study ---

@@ -3,7 +3,8 @@
    generic runner plans the solver runs as make targets, and one judge reads the run
    folders, estimates sigma with the benchmark's method, runs the checks and applies
    the gate. Library functions return MPF_OK or an MPF_E* code with a message in a
-   struct mpf_error (solver/status.h); only verify/vv.c's main() prints and exits. */
+   struct mpf_error (solver/status.h); only verify/vv.c's main() and the commands it
+   hands over to (the *_main functions) print and decide exit statuses. */
 #ifndef VV_H
 #define VV_H
 
@@ -195,6 +196,10 @@ struct vv_tavg {
 	int settled;
 };
 int vv_time_average(const double *t, const double *y, size_t n, double t0, double t1, struct vv_tavg *a);
+/* dir/series.csv with the columns named in cols (an error naming a missing one, or fewer
+   than min_rows rows: 2 or 0); vv_series_cols: of a run, at least two rows */
+int vv_series_read(const char *dir, struct data_series *s, const char *const *names, const double **cols,
+		   int ncols, size_t min_rows, struct mpf_error *err);
 int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
 		   const double **cols, int ncols, struct mpf_error *err);
 FILE *vv_data_open(const char *datadir, const char *name, const char *suffix, struct mpf_error *err);
@@ -366,6 +371,28 @@ extern const char vv_row_header[];
 extern const char vv_methods_header[];
 int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err);
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
+
+/* --- the reproduction study's rows and the adoption rule (vv_adopt.c) --- */
+#define VV_ADOPT_RISE 0.01   /* the budget: E_mech + dissipated rises by less than this of E_mech(0) */
+extern const char vv_variant_header[];
+/* The study.csv row of the variant folder dir (dir/film, dir/drop) named name and run
+   with settings, to out. */
+int vv_variant_row(const char *dir, const char *name, const char *settings, FILE *out, struct mpf_error *err);
+/* study.csv with the adoption rule's verdicts (the columns vv_adopt_columns) to out;
+   the rows written in *nrows. */
+extern const char *const vv_adopt_columns[];
+int vv_adopt(const char *study, const char *out, size_t *nrows, struct mpf_error *err);
+/* the commands vv variant and vv adopt (arguments from argv[2]): messages, exit status */
+int vv_variant_main(int argc, char **argv);
+int vv_adopt_main(int argc, char **argv);
+
+/* --- the states of the study's films and drops (vv_states.c) --- */
+/* DIR/film_states.csv (film) or DIR/drop_states.csv from the run folders in DIR, the
+   summary of the table into DIR/film_states.txt or drop_states.txt and to summary; the
+   run folders read in *nruns. */
+int vv_states(const char *dir, int film, FILE *summary, size_t *nruns, struct mpf_error *err);
+/* the command vv states (arguments from argv[2]): messages, exit status */
+int vv_states_main(int argc, char **argv);
 
 /* --- are the errors of record right? (vv_coverage.c) --- */
 #define VV_COVERAGE_MAX 16
