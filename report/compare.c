@@ -372,23 +372,14 @@ static void coverage(FILE *f, const struct ctx *c)
 static void error_bars(FILE *f, const struct ctx *c)
 {
 	/* the key has a dot: jkey, not jpath */
-	struct json_object *ck = check(c, "all.error_bars");
-	double chi2 = 0;
-	int dof = 0;
-	for (int b = 0; b < NBENCH; b++) {
-		double x = jnum(jkey(bench(c, b), "scatter_chi2")), d = jnum(jkey(bench(c, b), "scatter_dof"));
-		if (d > 0 && isfinite(x)) {
-			chi2 += x;
-			dof += (int)d;
-		}
-	}
+	struct json_object *ck = check(c, "all.error_bars"), *eb = jkey(c->res, "error_bars");
 	macro_num(f, "ErrBarValue", jnum(jkey(ck, "value")), 3);
 	macro_num(f, "ErrBarLimit", jnum(jkey(ck, "limit")), 3);
 	macro_text(f, "ErrBarState", state(jbool(jkey(ck, "pass"))));
-	macro_num(f, "ErrBarRatio", dof ? sqrt(chi2 / dof) : NAN, 3);
-	fprintf(f, "\\newcommand\\ErrBarDof{%d}\n", dof);
-	/* sqrt(chi2 / dof) of right error bars scatters by about 1 / sqrt(2 dof) */
-	macro_num(f, "ErrBarNoise", dof ? 1 / sqrt(2.0 * dof) : NAN, 2);
+	macro_num(f, "ErrBarRatio", jnum(jkey(eb, "ratio")), 3);
+	double dof = jnum(jkey(eb, "dof"));
+	fprintf(f, "\\newcommand\\ErrBarDof{%d}\n", isfinite(dof) ? (int)dof : 0);
+	macro_num(f, "ErrBarNoise", jnum(jkey(eb, "noise")), 2);
 	coverage(f, c);
 }
 

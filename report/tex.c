@@ -311,8 +311,7 @@ void write_values(struct ctx *c)
 		c->sigma_spread[b] = jnum(jkey(o, "sigma_spread"));
 		struct json_object *k = jkey(o, "sigma_realisations");
 		c->nreal[b] = k && json_object_is_type(k, json_type_array) ? (int)json_object_array_length(k) : -1;
-		double chi2 = jnum(jkey(o, "scatter_chi2")), dof = jnum(jkey(o, "scatter_dof"));
-		c->scatter[b] = dof > 0 && chi2 >= 0 ? sqrt(chi2 / dof) : NAN;
+		c->scatter[b] = jnum(jkey(o, "scatter_ratio"));
 		/* the paper's values come from results.json (vv judge reads reference/paper.ini) */
 		c->paper[b] = jnum(jkey(o, "paper_sigma"));
 		/* without a list in results.json: the benchmarks with a paper value */

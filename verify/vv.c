@@ -399,14 +399,8 @@ int main(int argc, char **argv)
 	   ratio sqrt(chi2 / dof) is 1 when the within-run errors describe the scatter, and
 	   must lie within a factor VV_ERRBAR_FACTOR. */
 	{
-		double chi2 = 0;
-		int dof = 0;
-		for (int c = 0; c < nc; c++)
-			if (b[c].scatter_dof > 0 && isfinite(b[c].scatter_chi2)) {
-				chi2 += b[c].scatter_chi2;
-				dof += b[c].scatter_dof;
-			}
-		double ratio = dof ? sqrt(chi2 / dof) : NAN;
+		int dof;
+		double ratio = vv_errbar_pool(b, nc, &dof);
 		/* sd: sqrt(chi2 / dof) is known to about 1 / sqrt(2 dof) of itself */
 		double q = fmax(ratio, 1.0 / ratio);
 		vv_check_add(&ck, "all.error_bars", q, dof ? q / sqrt(2.0 * dof) : 0.0, VV_ERRBAR_FACTOR, 1,

@@ -418,5 +418,8 @@ int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run
 		     const struct vv_theory *th, const struct vv_table *paper, const struct vv_table *gate,
 		     struct mpf_error *err);
 void vv_paper_match(struct json_object *j, const struct vv_bench *b, const struct vv_table *paper);
+/* the realisations' scatter against their within-run errors pooled over the benchmarks:
+   sqrt(chi2 / dof) (NaN without any), dof in *dof */
+double vv_errbar_pool(const struct vv_bench *b, int nc, int *dof);
 
 #endif

@@ -11,6 +11,18 @@
 
 #include "vv.h"
 
+double vv_errbar_pool(const struct vv_bench *b, int nc, int *dof)
+{
+	double chi2 = 0;
+	*dof = 0;
+	for (int c = 0; c < nc; c++)
+		if (b[c].scatter_dof > 0 && isfinite(b[c].scatter_chi2)) {
+			chi2 += b[c].scatter_chi2;
+			*dof += b[c].scatter_dof;
+		}
+	return *dof ? sqrt(chi2 / *dof) : NAN;
+}
+
 static void provenance(struct json_object *o)
 {
 	char commit[64] = "unknown", dirty[8] = "";
@@ -97,6 +109,8 @@ static void write_bench(struct json_object *o, const struct vv_bench *b, const s
 	/* the realisations' scatter against their within-run errors */
 	data_json_add_num(j, "scatter_chi2", b->scatter_chi2);
 	data_json_add_num(j, "scatter_dof", b->scatter_dof);
+	data_json_add_num(j, "scatter_ratio", b->scatter_dof > 0 && b->scatter_chi2 >= 0
+						      ? sqrt(b->scatter_chi2 / b->scatter_dof) : NAN);
 	for (int e = 0; e < paper->n; e++)
 		if (strcmp(paper->sec[e], b->name) == 0) {
 			char key[96];
@@ -163,6 +177,14 @@ int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run
 		data_json_add_num(x, "spread", k->sd);
 		data_json_add_str(x, "reason", k->reason);
 	}
+	/* the check all.error_bars' inputs: the pooled sqrt(chi2 / dof), known to about
+	   1 / sqrt(2 dof) of itself */
+	int edof;
+	double eratio = vv_errbar_pool(b, nc, &edof);
+	o = data_json_add_object(top, "error_bars");
+	data_json_add_num(o, "ratio", eratio);
+	data_json_add_num(o, "dof", edof);
+	data_json_add_num(o, "noise", edof ? 1 / sqrt(2.0 * edof) : NAN);
 	struct json_object *gj = data_json_add_object(top, "gate");
 	o = data_json_add_object(gj, "regression");
 	data_json_add_bool(o, "pass", g->regression_pass);
