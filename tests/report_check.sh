@@ -173,26 +173,27 @@ results4() {
   "subset": "ci",
   "benchmarks": {
     "droplet_oscillation": {"method": "oscillation", "sigma": 0.1138, "sigma_err": 0.0071, "sigma_spread": 0.0123,
-      "sigma_realisations": [0.1012, 0.1150, 0.1252], "scatter_chi2": 2.1, "scatter_dof": 2, "paper_sigma": 0.044,
+      "sigma_realisations": [0.1012, 0.1150, 0.1252], "scatter_chi2": 2.1, "scatter_dof": 2, "scatter_ratio": 1.025, "paper_sigma": 0.044,
       "radius_equivalent": 0.3, "density": 1, "paper_period": 2.345, "fit_t0": 1, "fit_t1": 5, "period": 1.252,
       "paper_match": {"period": {"ours": 1.252, "paper": 2.345, "off": -0.466, "matches": false}},
       $pe "gamma": 0.051},
     "capillary_pressure": {"method": "laplace", "sigma": 0.0970, "sigma_err": 0.0040, "sigma_spread": 0.0052,
-      "sigma_realisations": [0.092, 0.097, 0.102], "scatter_chi2": 9.5, "scatter_dof": 10, "paper_sigma": 0.037,
+      "sigma_realisations": [0.092, 0.097, 0.102], "scatter_chi2": 9.5, "scatter_dof": 10, "scatter_ratio": 0.9747, "paper_sigma": 0.037,
       "intercept": 0.012, "intercept_err": 0.010, "sigma_eq6": 0.1730, "sigma_eq6_err": 0.0060,
       "intercept_eq6": 0.214, $ie "eq6_over_mech": 1.78, "sigma_over_paper": 2.62, "sigma_mech": 0.0970, "sigma_mech_err": 0.0040, "intercept_mech": 0.012,
       "radii": [0.1, 0.2, 0.3, 0.4, 0.5], "p_in": [1.944, 1.079, 0.791, 0.6465, 0.56],
       "p_in_err": [0.03, 0.02, 0.02, 0.01, 0.01], "p_mech": [0.982, 0.497, 0.3353, 0.2545, 0.206],
       "p_mech_err": [0.02, 0.01, 0.01, 0.01, 0.01]},
     "capillary_rise": {"method": "menisci", "sigma": 0.1110, "sigma_err": 0.0062, "sigma_spread": 0.0107,
-      "sigma_realisations": [0.100, 0.112, 0.121], "scatter_chi2": 1.4, "scatter_dof": 2, "paper_sigma": 0.041,
+      "sigma_realisations": [0.100, 0.112, 0.121], "scatter_chi2": 1.4, "scatter_dof": 2, "scatter_ratio": 0.8367, "paper_sigma": 0.041,
       "paper_h1_minus_h2": 0.54, "paper_r1": 0.06, "paper_r2": 0.3, "h1_minus_h2": 0.549,
       "h1_minus_h2_spread": 0.004, "r1": 0.0183, "r2": 0.0951, $hg
       "paper_match": {"h1_minus_h2": {"ours": 0.549, "paper": 0.54, "off": 0.0167, "matches": true},
         "sigma_half_gaps": {"ours": 0.0412, "paper": 0.041, "off": 0.005, "matches": true}}, "caveat": "a synthetic caveat"},
     "film": {"method": "film", "sigma": $2, "sigma_err": 0.0021, "sigma_spread": 0.0036,
-      "sigma_realisations": [0.103, 0.105, 0.110], "scatter_chi2": 3.0, "scatter_dof": 2, $fe "length_x": 1.0}
+      "sigma_realisations": [0.103, 0.105, 0.110], "scatter_chi2": 3.0, "scatter_dof": 2, "scatter_ratio": 1.225, $fe "length_x": 1.0}
   },
+  "error_bars": {"ratio": 1.0, "dof": 16, "noise": 0.1768},
   "checks": {
     "all.error_bars": {"pass": true, "value": 1.0, "comparison": "value <= limit", "limit": 1.5,
       "reason": "pooled over 16 degrees of freedom"},
