@@ -121,5 +121,8 @@ struct json_object *data_json_add_array(struct json_object *o, const char *key);
 int data_json_write(const char *path, struct json_object *o, struct mpf_error *err);
 /* Read a JSON object; *o is NULL on error. */
 int data_json_read(const char *path, struct json_object **o, struct mpf_error *err);
+/* The member at a dotted path of keys ("ms_per_step.total"; keys hold no dot), NULL
+   when a key is missing or a step is not an object. */
+struct json_object *data_json_get(struct json_object *o, const char *path);
 
 #endif

@@ -138,3 +138,21 @@ int data_json_read(const char *path, struct json_object **o, struct mpf_error *e
 		*o = v;
 	return st;
 }
+
+struct json_object *data_json_get(struct json_object *o, const char *path)
+{
+	while (o && *path) {
+		char key[256];
+		size_t n = strcspn(path, ".");
+		struct json_object *v = NULL;
+		if (n >= sizeof key || !json_object_is_type(o, json_type_object))
+			return NULL;
+		memcpy(key, path, n);
+		key[n] = 0;
+		if (!json_object_object_get_ex(o, key, &v))
+			return NULL;
+		o = v;
+		path += n + (path[n] == '.');
+	}
+	return o;
+}

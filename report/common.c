@@ -109,12 +109,7 @@ struct json_object *jkey(struct json_object *o, const char *key)
 /* o.a.b.c for keys without dots */
 struct json_object *jpath(struct json_object *o, const char *path)
 {
-	char buf[256];
-	sfmt(buf, sizeof buf, "%s", path);
-	char *save = NULL;
-	for (char *k = strtok_r(buf, ".", &save); k && o; k = strtok_r(NULL, ".", &save))
-		o = jkey(o, k);
-	return o;
+	return data_json_get(o, path);
 }
 
 /* A number, or NaN for null, missing, or anything that is not a finite number. */
