@@ -258,19 +258,20 @@ study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) v
 	@column -s, -t < $(O)/study/study.csv | cut -c1-200
 # --- end study ---
 
-bench: $(B)/mpf
+bench: $(B)/mpf $(B)/vv
 	@sh verify/bench.sh $(B)
 # the cost per particle-step against N, CHOLMOD simplicial and supernodal and AMG (10^3 to 10^5 particles;
 # about 40 minutes, most of it AMG at 10^5): a table, and out/bench/scale.dat for gnuplot
 .PHONY: bench-scale
-bench-scale: $(B)/mpf
+bench-scale: $(B)/mpf $(B)/vv
 	@mkdir -p $(O)/bench
 	@sh verify/bench_scale.sh $(B) $(O)/bench/scale.dat
 
 # --- verify (harness) ---
 # `make -j2 verify` runs every benchmark of verify/*.ini and judges them (VV_SUBSET=ci:
 # the subset each case file declares). `build/vv plan` writes the runs as targets into
-# $(B)/runs-<subset>.mk, regenerated when a case or reference file changes; each run
+# $(B)/runs-<subset>.mk and their costs into $(B)/runs-<subset>.csv (for the progress
+# lines), regenerated when a case or reference file changes; each run
 # depends on a stamp of its resolved parameters, so only what changed is re-run.
 # `make gate-ci` is the same on the CI subset (.ci/run; give it -j2). One make judges one
 # subset, so goals of both kinds in one command are refused (tests/deps_check.sh).
@@ -291,8 +292,10 @@ endif
 VV_SUBSET ?= full
 VV_CASES  := $(wildcard verify/*.ini)
 VV_MK     := $(B)/runs-$(VV_SUBSET)$(if $(VV_PLAN_OPTS),-r9).mk
+# the plan's runs and their costs in particle-steps, data for the progress lines (vv progress)
+VV_COSTS  := $(VV_MK:.mk=.csv)
 $(VV_MK): $(VV_CASES) $(wildcard reference/*.ini) $(B)/vv
-	$(B)/vv plan $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --stamps $(B)/stamps $(VV_PLAN_OPTS) > $@.tmp
+	$(B)/vv plan $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --stamps $(B)/stamps --costs $(VV_COSTS) $(VV_PLAN_OPTS) > $@.tmp
 	@mv $@.tmp $@
 ifneq ($(filter verify verify-% gate-ci study-error-bars,$(MAKECMDGOALS)),)
 -include $(VV_MK)

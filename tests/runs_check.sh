@@ -104,23 +104,24 @@ grep -q '"status": "ok"' "$target" 2> /dev/null && ok "the redone run.json says 
 grep -q '^verify: 1 solver runs to do' "$tmp/redo.log" && grep -q '^verify: 1 of 1 runs done, 100% of the particle-steps, [0-9]* s spent, about 0 s left (tiny/s1)' "$tmp/redo.log" \
 	&& ok "progress: the pending runs, then a line per finished run" \
 	|| no "progress lines missing: $(grep '^verify:' "$tmp/redo.log" | tr '\n' ';')"
-# progress counts only the runs of the goals' cases (make verify-a), all for make verify
-printf '# 100 particle-steps\n%s/runs/a/s1/run.json: %s/st1 $(B)/mpf | vv-progress\n# 300 particle-steps\n%s/runs/b/s1/run.json: %s/st2 $(B)/mpf | vv-progress\n' \
-	"$tmp/p" "$tmp" "$tmp/p" "$tmp" > "$tmp/two.mk"
-one=$(sh verify/progress.sh start "$tmp/two.mk" "$tmp/pst" verify-a 2>&1)
-all=$(sh verify/progress.sh start "$tmp/two.mk" "$tmp/pst" verify 2>&1)
+# progress counts only the runs of the goals' cases (make verify-a), all for make verify;
+# the costs are the plan's CSV (vv plan --costs), read by vv progress
+printf 'run,target,stamp,particle_steps\na/s1,%s/p/runs/a/s1/run.json,%s/st1,100\nb/s1,%s/p/runs/b/s1/run.json,%s/st2,300\n' \
+	"$tmp" "$tmp" "$tmp" "$tmp" > "$tmp/two.csv"
+one=$("$B/vv" progress start "$tmp/two.csv" "$tmp/pst" verify-a 2>&1)
+all=$("$B/vv" progress start "$tmp/two.csv" "$tmp/pst" verify 2>&1)
 [ "$one" = "verify: 1 solver runs to do, 100 particle-steps" ] && [ "$all" = "verify: 2 solver runs to do, 400 particle-steps" ] \
 	&& ok "progress: make verify-<case> counts that case's runs only" || no "progress counts: '$one' / '$all'"
-# runs that sum past the total (a plan whose cost comments are rounded to 3 digits and
-# the runs' costs to 6: a full make -j2 verify would end "about -1 s left") end at
-# 0 s left and 100%, not below or above
-printf 'start %d 2 1e+06\n' "$(( $(date +%s) - 100 ))" > "$tmp/pst6"
-sh verify/progress.sh done "$tmp/pst6" 510000 a > /dev/null
-six=$(sh verify/progress.sh done "$tmp/pst6" 510000 b)
-case "$six" in
-"verify: 2 of 2 runs done, 100% of the particle-steps, "*" s spent, about 0 s left (b)") ok "progress: the last run leaves 0 s, not a negative time" ;;
-*) no "progress after the last run: '$six'" ;;
+"$B/vv" progress done "$tmp/two.csv" "$tmp/pst" b/s1 > /dev/null
+two=$("$B/vv" progress done "$tmp/two.csv" "$tmp/pst" a/s1)
+case "$two" in
+"verify: 2 of 2 runs done, 100% of the particle-steps, "*" s spent, about 0 s left (a/s1)") ok "progress: the last run leaves 0 s" ;;
+*) no "progress after the last run: '$two'" ;;
 esac
+# a run the plan does not list is said on stderr, and fails no make target
+"$B/vv" progress done "$tmp/two.csv" "$tmp/pst" c/s1 > "$tmp/pc.out" 2> "$tmp/pc.err"
+[ $? -eq 0 ] && grep -q "no run c/s1" "$tmp/pc.err" && ok "progress: an unknown run is a note, status 0" \
+	|| no "progress, unknown run: $(cat "$tmp/pc.err")"
 last=$(tail -n 1 "$d/series.csv" 2> /dev/null | cut -d, -f1)
 [ "$last" = "0.005" ] && ok "the redone series.csv ends at t_end (t = $last)" || no "series.csv ends at t = '$last'"
 [ -s "$d/final.vtk" ] && ok "final.vtk is written" || no "no final.vtk"

@@ -3,12 +3,8 @@
 # median: the median of the numbers on standard input, one a line.
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 # field FILE KEY [OBJECT]: the number of "KEY" in mpf's run.json FILE, or of "KEY"
-# inside the object "OBJECT" (ms_per_step, time_share), which mpf writes on one line;
-# the first match only.
+# inside the object "OBJECT" (ms_per_step, time_share), as the file writes it: read by
+# $B/vv field through the data layer (when it is absent: nothing, and a note on stderr).
 field() {
-  if [ -n "$3" ]; then
-    sed -n "s/.*\"$3\": {[^}]*\"$2\": \([0-9.e+-]*\).*/\1/p" "$1" | head -1
-  else
-    sed -n "s/.*\"$2\": \([0-9.e+-]*\).*/\1/p" "$1" | head -1
-  fi
+  "$B/vv" field "$1" "${3:+$3.}$2"
 }

@@ -51,7 +51,7 @@ for n in $NS; do
       field "$T/run/run.json" us_per_particle_step >> "$T/$pc.us"
       field "$T/run/run.json" mean_iterations >> "$T/$pc.it"
       field "$T/run/run.json" inner_iterations >> "$T/$pc.in"
-      field "$T/run/run.json" solve >> "$T/$pc.s"
+      field "$T/run/run.json" solve time_share >> "$T/$pc.s"
       nf=$(field "$T/run/run.json" fluid)
     done
     k=$((k + 1))

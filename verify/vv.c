@@ -18,7 +18,7 @@
 static void usage(FILE *f)
 {
 	fprintf(f,
-		"usage: vv plan CASE... [--subset full|ci] [--runs DIR] [--stamps DIR]\n"
+		"usage: vv plan CASE... [--subset full|ci] [--runs DIR] [--stamps DIR] [--costs FILE]\n"
 		"       vv judge CASE... [--subset full|ci] [--runs DIR] [--out FILE] [--paper FILE]\n"
 		"                [--gate FILE] [--record FILE]\n"
 		"       (plan and judge: [--first-seed N] [--realisations K], seeds N..N+K-1 instead of the\n"
@@ -27,9 +27,19 @@ static void usage(FILE *f)
 		"                [--uref U] [--esigma S] | vv row --header\n"
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
 		"       vv methods OUT [--starts N | --no-theory]\n"
+		"       vv progress start COSTS STATE [GOAL...] | vv progress done COSTS STATE RUN\n"
+		"       vv cost [RUNS] | vv field FILE KEY\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
-		"       target verify-<case> per benchmark.\n"
+		"       target verify-<case> per benchmark; writes the runs' costs in particle-steps to\n"
+		"       FILE (CSV run,target,stamp,particle_steps; default STAMPS/plan-<subset>.csv).\n"
+		"progress  make verify's progress lines, from the plan's COSTS (verify/vv_progress.c):\n"
+		"       start notes the pending runs (of the goals' cases for verify-<case>) in STATE,\n"
+		"       done adds RUN (case/variant) and prints the runs done and the time left.\n"
+		"cost   a Markdown table of the runs RUNS/<case>/<variant>/run.json (default out/runs):\n"
+		"       particles, steps, particle-steps, wall time, us per particle-step, and totals.\n"
+		"field  the member KEY (object.member when nested) of the JSON file FILE, as written\n"
+		"       (verify/bench_lib.sh reads run.json with it); exit 1 when there is none.\n"
 		"judge  reads the run folders, estimates sigma per benchmark, runs the checks, applies the\n"
 		"       gate (reference/gate.ini, reference/paper.ini), writes FILE (default out/results.json)\n"
 		"       and figure data in its folder's data/; --record writes the expected values of this\n"
@@ -508,21 +518,27 @@ int main(int argc, char **argv)
 		fprintf(stderr, "methods: %s/methods.csv (%zu rows)\n", dir, rows);
 		return 0;
 	}
+	if (!strcmp(argv[1], "progress"))
+		return vv_progress_main(argc, argv);
+	if (!strcmp(argv[1], "cost"))
+		return vv_cost_main(argc, argv);
+	if (!strcmp(argv[1], "field"))
+		return vv_field_main(argc, argv);
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage or methods)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods, progress, cost or field)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";
 	const char *out = "out/results.json", *paper_path = "reference/paper.ini", *gate_path = "reference/gate.ini";
-	const char *record = NULL, *first_s = NULL, *real_s = NULL;
+	const char *record = NULL, *first_s = NULL, *real_s = NULL, *costs = NULL;
 	int nc = 0;
 	for (int i = 2; i < argc; i++) {
 		const char **opt = !strcmp(argv[i], "--subset") ? &subset : !strcmp(argv[i], "--runs") ? &root
 			: !strcmp(argv[i], "--stamps") ? &stamps : !strcmp(argv[i], "--out") ? &out
 			: !strcmp(argv[i], "--paper") ? &paper_path : !strcmp(argv[i], "--gate") ? &gate_path
 			: !strcmp(argv[i], "--record") ? &record : !strcmp(argv[i], "--first-seed") ? &first_s
-			: !strcmp(argv[i], "--realisations") ? &real_s : NULL;
+			: !strcmp(argv[i], "--realisations") ? &real_s : !strcmp(argv[i], "--costs") ? &costs : NULL;
 		if (opt && i + 1 < argc)
 			*opt = argv[++i];
 		else if (argv[i][0] == '-' || nc == MAX_CASES) {
@@ -569,7 +585,9 @@ int main(int argc, char **argv)
 	}
 	nc = kept;
 	if (plan) {
-		rc = vv_plan(stdout, vc, nc, root, stamps, &err) ? 2 : 0;
+		char dflt[700];
+		snprintf(dflt, sizeof dflt, "%s/plan-%s.csv", stamps, subset);
+		rc = vv_plan(stdout, vc, nc, root, stamps, costs ? costs : dflt, &err) ? 2 : 0;
 		if (rc)
 			goto fail;
 		goto done;

@@ -85,9 +85,54 @@ int vv_case_in_subset(const struct vv_case *vc);
 int vv_case_runs(const struct vv_case *vc, const char *root, struct vv_run *runs, int *nruns,
 		 struct mpf_error *err);
 /* A makefile fragment with one target per run (stamps of the resolved parameters go
-   to stampdir, rewritten only when they change) and one target per benchmark. */
+   to stampdir, rewritten only when they change) and one target per benchmark; the
+   runs' costs go to the CSV costs (vv_plan_costs_write), which the fragment's progress
+   lines read. */
 int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const char *stampdir,
-	    struct mpf_error *err);
+	    const char *costs, struct mpf_error *err);
+
+/* --- the progress of make verify (vv_progress.c) --- */
+/* One planned run: case/variant, its run.json and its parameter stamp, and the
+   particle-steps it is expected to cost. */
+struct vv_plan_cost {
+	const char *run, *target, *stamp;
+	double cost;
+};
+/* The plan's CSV (run,target,stamp,particle_steps), written atomically. */
+int vv_plan_costs_write(const char *path, const char *subset, const struct vv_plan_cost *rows, int n,
+			struct mpf_error *err);
+/* What the state file says: the start's time, pending runs and their particle-steps,
+   the runs done since and their particle-steps. */
+struct vv_progress {
+	long t0, runs, ndone;
+	double total, done;
+};
+/* start: the pending runs of the plan costs that make's goals count (verify-<case>:
+   that case's runs only) into a new state file; "verify: N solver runs to do, ..."
+   when there are any. */
+int vv_progress_start(const char *costs, const char *state, char *const *goals, int ngoals, long now, FILE *out,
+		      struct mpf_error *err);
+/* done: run's cost from the plan appended to the state, then its progress line. */
+int vv_progress_done(const char *costs, const char *state, const char *run, long now, FILE *out,
+		     struct mpf_error *err);
+int vv_progress_read(const char *state, struct vv_progress *p, struct mpf_error *err);
+/* "verify: K of N runs done, P% of the particle-steps, S s spent, about L s left (run)" */
+void vv_progress_line(const struct vv_progress *p, long now, const char *run, FILE *out);
+/* --- what the runs cost (vv_cost.c) --- */
+/* The Markdown table of the runs root/<case>/<variant>/run.json: particles, steps,
+   particle-steps (fluid particles x steps, to 3 digits), wall time and microseconds per
+   particle-step, the most particle-steps first, then the totals. */
+int vv_cost_table(const char *root, FILE *out, struct mpf_error *err);
+/* The member key (object.member for a nested one) of the JSON file path, as the file
+   writes it, and a newline; MPF_EINPUT when there is none. */
+int vv_field(const char *path, const char *key, FILE *out, struct mpf_error *err);
+/* vv cost [RUNS], vv field FILE KEY: the commands (field: exit 1 when the key is absent) */
+int vv_cost_main(int argc, char **argv);
+int vv_field_main(int argc, char **argv);
+
+/* vv progress start|done ...: the command (exit 0 unless the usage is wrong: a
+   progress line that cannot be made says why on stderr and fails no run) */
+int vv_progress_main(int argc, char **argv);
 
 /* --- run folders (vv_io.c); the files themselves are read by data/ (data.h) --- */
 /* run.json into r (found, ok: status ok and t reached t_end); an error names the file */

@@ -371,7 +371,7 @@ static int write_if_changed(const char *path, const char *text, struct mpf_error
 }
 
 struct planned {
-	char target[700], stamp[700], cmd[2600];
+	char run[200], target[700], stamp[700], cmd[2600];   /* run: case/variant */
 	double cost;               /* particle-steps expected, for the progress lines */
 	double longest;            /* particle-steps to t_end, to start the longest runs first */
 	int ci;                    /* case index */
@@ -415,6 +415,7 @@ static int plan_one(const struct vv_case *vc, const struct vv_run *r, const char
 	int n = snprintf(p->cmd, sizeof p->cmd, "OMP_NUM_THREADS=1 $(B)/mpf %s --out %s --quiet", vc->path, r->dir);
 	for (int k = 0; k < r->nsets; k++)
 		n += snprintf(p->cmd + n, sizeof p->cmd - n, " --set '%s'", r->sets[k]);
+	snprintf(p->run, sizeof p->run, "%s/%s", vc->name, r->variant);
 	snprintf(p->target, sizeof p->target, "%s/run.json", r->dir);
 	snprintf(p->stamp, sizeof p->stamp, "%s/%s/%s.cmd", stampdir, vc->name, r->variant);
 	char dir[700];
@@ -435,12 +436,13 @@ static int plan_one(const struct vv_case *vc, const struct vv_run *r, const char
 }
 
 int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const char *stampdir,
-	    struct mpf_error *err)
+	    const char *costs, struct mpf_error *err)
 {
 	struct planned *p = calloc((size_t)ncases * VV_MAX_RUNS, sizeof *p);
 	struct vv_run *runs = calloc(VV_MAX_RUNS, sizeof *runs);
+	struct vv_plan_cost *pc = calloc((size_t)ncases * VV_MAX_RUNS, sizeof *pc);
 	int np = 0, st = MPF_OK;
-	if (!p || !runs) {
+	if (!p || !runs || !pc) {
 		st = mpf_fail(err, MPF_ENOMEM, "out of memory");
 		goto done;
 	}
@@ -450,10 +452,11 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 		"# is the judge's to report. $(RUN), empty by default, is a launcher put before each\n"
 		"# run (make -j64 verify RUN='srun -n1'); it is not part of the stamp.\n", ncases ? cases[0].subset : "?");
 	/* progress: vv-progress, an order-only prerequisite of every run, notes the
-	   pending runs before the first starts; each run prints a line when it ends */
-	fprintf(f, "VV_PLAN_FILE := $(lastword $(MAKEFILE_LIST))\nVV_PROGRESS ?= $(B)/progress-%s\n"
-		".PHONY: vv-progress\nvv-progress:\n\t@B=$(B) sh verify/progress.sh start $(VV_PLAN_FILE) "
-		"$(VV_PROGRESS) $(MAKECMDGOALS)\n", ncases ? cases[0].subset : "x");
+	   pending runs before the first starts; each run prints a line when it ends. Both
+	   read the runs' costs from the plan's CSV (vv progress, verify/vv_progress.c). */
+	fprintf(f, "VV_PLAN_COSTS := %s\nVV_PROGRESS ?= $(B)/progress-%s\n"
+		".PHONY: vv-progress\nvv-progress:\n\t@$(B)/vv progress start $(VV_PLAN_COSTS) "
+		"$(VV_PROGRESS) $(MAKECMDGOALS)\n", costs, ncases ? cases[0].subset : "x");
 	for (int c = 0; c < ncases; c++) {
 		int nr;
 		if ((st = vv_case_runs(&cases[c], root, runs, &nr, err)))
@@ -482,14 +485,16 @@ int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const 
 		   as they were, so a launcher (or its introduction) re-runs nothing */
 		const char *mpf = strstr(p[i].cmd, "$(B)/mpf");
 		/* vv-progress (order-only, Makefile) notes the pending runs first; each run
-		   then prints a progress line (verify/progress.sh) */
-		fprintf(f, "\n# %.6g particle-steps\n%s: %s $(B)/mpf | vv-progress\n\t@rm -rf %s\n"
-			"\t%.*s$(RUN) %s || [ $$? -eq 3 ]\n\t@sh verify/progress.sh done $(VV_PROGRESS) %.6g %.*s\n",
-			p[i].cost, p[i].target, p[i].stamp, dir, (int)(mpf - p[i].cmd), p[i].cmd, mpf, p[i].cost,
-			(int)(strlen(dir) - strlen(root) - 1), dir + strlen(root) + 1);
+		   then prints a progress line (vv progress done) */
+		fprintf(f, "\n%s: %s $(B)/mpf | vv-progress\n\t@rm -rf %s\n"
+			"\t%.*s$(RUN) %s || [ $$? -eq 3 ]\n\t@$(B)/vv progress done $(VV_PLAN_COSTS) $(VV_PROGRESS) %s\n",
+			p[i].target, p[i].stamp, dir, (int)(mpf - p[i].cmd), p[i].cmd, mpf, p[i].run);
+		pc[i] = (struct vv_plan_cost){ p[i].run, p[i].target, p[i].stamp, p[i].cost };
 	}
+	st = vv_plan_costs_write(costs, ncases ? cases[0].subset : "x", pc, np, err);
 done:
 	free(p);
 	free(runs);
+	free(pc);
 	return st;
 }
