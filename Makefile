@@ -149,14 +149,16 @@ fuzz: $(B)/fuzz/fuzz_case
 # pictures by build/render) from whatever out/results.json and out/runs/ hold;
 # `make report`: out/report.pdf (pdflatex of report/report.tex). Both build from any
 # state of out/ (missing or failed results show as n/a or in red), so both always run.
-# O=DIR points them at another output folder.
+# O=DIR points them at another output folder. report-values writes the numbers
+# (out/report/values.tex) and the figures' data (out/figures/data/) once for both; the
+# two scripts read them.
 REPORT_OBJ := $(patsubst %.c,$(B)/%.o,$(wildcard report/*.c))
 # libverify: --glance applies the gate (vv_gate.c) to the recorded values
 $(B)/report-values: $(REPORT_OBJ) $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS)
 .PHONY: figures
 figures: $(B)/report-values $(B)/render
-	@sh figures/figures.sh $(B) $(O)
+	@$(B)/report-values --out $(O) && sh figures/figures.sh $(B) $(O)
 report: figures
 	@sh report/build.sh $(B) $(O)
 # `make readme`: README.md's result at a glance, the block between its glance markers,
@@ -310,7 +312,7 @@ study-error-bars: $(B)/vv $(VV_RUNS)
 # red on page one); the judge's exit status is the target's.
 verify: $(B)/vv $(VV_RUNS) $(B)/report-values $(B)/render
 	@st=0; $(B)/vv judge $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --out $(O)/results.json || st=$$?; \
-	sh figures/figures.sh $(B) $(O) && sh report/build.sh $(B) $(O) || { [ $$st -ne 0 ] || st=1; }; \
+	$(B)/report-values --out $(O) && sh figures/figures.sh $(B) $(O) && sh report/build.sh $(B) $(O) || { [ $$st -ne 0 ] || st=1; }; \
 	[ -f $(O)/report.pdf ] && echo "verify: $(O)/report.pdf, $(O)/results.json"; exit $$st
 gate-ci: verify
 # The gate's power and its false alarms (docs/gate.md): the CI subset with a = 0.0095 and

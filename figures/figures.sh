@@ -1,8 +1,10 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # figures.sh BUILD_DIR OUT_DIR - every figure of the report, from data files only.
-#   BUILD_DIR/report-values  extracts what the plots need from OUT_DIR/results.json and
-#                            OUT_DIR/runs/ into OUT_DIR/figures/data/ (and picks the runs)
+#   BUILD_DIR/report-values  (run before, once: make figures and make report do) extracts
+#                            what the plots need from OUT_DIR/results.json and OUT_DIR/runs/
+#                            into OUT_DIR/figures/data/, and picks the runs and snapshots
+#                            (select.csv, key,value rows)
 #   BUILD_DIR/render         particle pictures (PNG) of the VTK snapshots, framed with
 #                            axes, labels, colour bar and title by gnuplot (frame.gp)
 #   gnuplot figures/*.gp     plots, each as PNG and PDF
@@ -17,8 +19,9 @@ F=$O/figures
 D=$F/data
 here=$(dirname "$0")
 mkdir -p "$D" || exit 1
-# a figure that cannot be made now must not survive from an earlier run
-rm -f "$F"/*.png "$F"/*.pdf "$D"/*
+# a figure that cannot be made now must not survive from an earlier run (report-values
+# has cleared and rewritten the data)
+rm -f "$F"/*.png "$F"/*.pdf
 log=$F/figures.log
 : > "$log"
 tex=$F/figures.tex
@@ -32,16 +35,15 @@ note() { # note NAME TEXT: the figure NAME is not there, and why (LaTeX specials
 	skipped=$((skipped + 1))
 }
 
-if [ -x "$B/report-values" ]; then
-	"$B/report-values" --out "$O" 2>> "$log" || echo "figures: report-values failed (see $log)" >&2
-else
-	echo "figures: $B/report-values is missing (make $B/report-values)" >&2
-fi
-# what report-values picked (select.sh); empty when it could not run
-drop_dir='' press_dir='' rise_dir='' fig1_scale='' fig1_view='' fig1_radius=''
-fig2_snaps='' fig2_view='' fig2_period='' fig2_period_source='' fig7_snaps=''
-# shellcheck disable=SC1091  # written by report-values
-[ -f "$D/select.sh" ] && . "$D/select.sh"
+# what report-values picked: the value of a key of select.csv, "" when it is missing
+sel() {
+	sed -n "s/^$1,//p" "$D/select.csv" 2> /dev/null
+}
+[ -f "$D/select.csv" ] || echo "figures: no $D/select.csv: run $B/report-values --out $O first (make figures does)" >&2
+drop_dir=$(sel drop_dir) press_dir=$(sel press_dir) rise_dir=$(sel rise_dir)
+fig1_scale=$(sel fig1_scale) fig1_view=$(sel fig1_view) fig1_radius=$(sel fig1_radius)
+fig2_snaps=$(sel fig2_snaps) fig2_view=$(sel fig2_view) fig2_period=$(sel fig2_period)
+fig2_period_source=$(sel fig2_period_source) fig7_snaps=$(sel fig7_snaps)
 
 # --- particle pictures --------------------------------------------------------
 render() { # render NAME IN.vtk [--title TEXT] [options]: OUT/figures/NAME.png

@@ -1,9 +1,10 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # build.sh BUILD_DIR OUT_DIR - OUT_DIR/report.pdf from report/report.tex.
-# Runs BUILD_DIR/report-values (OUT_DIR/report/values.tex), then pdflatex twice (the
-# second pass settles the long tables) in OUT_DIR/report/; the figures are whatever
-# figures/figures.sh left in OUT_DIR/figures/ (make report runs it first). SOURCE_DATE_EPOCH and the
+# Runs pdflatex twice (the second pass settles the long tables) in OUT_DIR/report/ on
+# the values BUILD_DIR/report-values wrote (OUT_DIR/report/values.tex) and the figures
+# figures/figures.sh left in OUT_DIR/figures/: make report runs both first, report-values
+# once for the figures and the report. SOURCE_DATE_EPOCH and the
 # settings in report.tex keep dates out of the PDF. If the optional study.tex breaks
 # the build, it is built again without it and says so in red.
 B=${1:-build}
@@ -11,8 +12,10 @@ O=${2:-${REPORT_OUT:-out}}
 R=$O/report
 src=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$R" || exit 1
-# the numbers again (cheap), so that the report matches results.json as it is now
-"$B/report-values" --out "$O" || exit 1
+if [ ! -f "$R/values.tex" ]; then
+	echo "report: no $R/values.tex: run $B/report-values --out $O first (make report does)" >&2
+	exit 1
+fi
 if ! command -v pdflatex > /dev/null; then
 	echo "report: pdflatex is not installed (make deps)" >&2
 	exit 1

@@ -206,17 +206,6 @@ int load_case(const char *path, struct data_case *dc)
 	return said(data_case_read(path, dc, &err), &err);
 }
 
-void sh_quote(FILE *f, const char *s)
-{
-	fputc('\'', f);
-	for (; *s; s++)
-		if (*s == '\'')
-			fputs("'\\''", f);
-		else
-			fputc(*s, f);
-	fputc('\'', f);
-}
-
 void gp_num(FILE *f, const char *name, double v)
 {
 	/* gnuplot reads these with `load`: a have_ flag for each value that may be missing */

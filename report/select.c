@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* report-values, selecting runs and data: which run folder and which snapshots each
-   figure uses (select.sh), the thinned droplet of Fig. 1 and the menisci of Fig. 8. */
+   figure uses (select.csv), the thinned droplet of Fig. 1 and the menisci of Fig. 8. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -131,20 +131,17 @@ static int pick_times(const struct snaps *s, double t0, double t1, int m, int *i
 	return k;
 }
 
-/* select.sh: the folders and snapshots the figures use; fig1.vtk; menisci data. */
+/* select.csv: the folders and snapshots the figures use, as key,value rows that
+   figures/figures.sh looks up (a key is missing when its figure has nothing to show);
+   fig1.vtk; menisci data. */
 void write_select(struct ctx *c)
 {
-	FILE *f = open_out(c->data, "select.sh");
+	FILE *f = open_out(c->data, "select.csv");
 	if (!f)
 		return;
-	fputs("# written by report-values: the run folders and snapshots of the figures\n", f);
-	fputs("drop_dir=", f);
-	sh_quote(f, c->dir_drop);
-	fputs("\npress_dir=", f);
-	sh_quote(f, c->dir_press);
-	fputs("\nrise_dir=", f);
-	sh_quote(f, c->dir_rise);
-	fputc('\n', f);
+	fputs("# written by report-values: the run folders and snapshots of the figures (a list's items are\n"
+	      "# separated by blanks: figures.sh takes paths without blanks)\nkey,value\n", f);
+	fprintf(f, "drop_dir,%s\npress_dir,%s\nrise_dir,%s\n", c->dir_drop, c->dir_press, c->dir_rise);
 
 	/* Fig. 2: nine snapshots over one period from t = 0 (the fitted period, else
 	   Eq. (12) with the paper's sigma). */
@@ -158,7 +155,7 @@ void write_select(struct ctx *c)
 	}
 	int idx[16], m = s.n ? pick_times(&s, 0, T, 9, idx) : 0;
 	double ext = 0;
-	fputs("fig2_snaps='", f);
+	fputs("fig2_snaps,", f);
 	for (int k = 0; k < m; k++) {
 		fprintf(f, "%s%s", k ? " " : "", s.path[idx[k]]);
 		struct data_snap p;
@@ -177,11 +174,9 @@ void write_select(struct ctx *c)
 			data_snap_free(&p);
 		}
 	}
-	fprintf(f, "'\nfig2_period=%.4g\nfig2_period_source=", T);
-	sh_quote(f, Tsrc);
-	fputc('\n', f);
+	fprintf(f, "\nfig2_period,%.4g\nfig2_period_source,%s\n", T, Tsrc);
 	ext = ext > 0 ? 1.06 * ext + 0.01 : 0.4;
-	fprintf(f, "fig2_view='%.6g %.6g %.6g %.6g'\n", -ext, -ext, ext, ext);
+	fprintf(f, "fig2_view,%.6g %.6g %.6g %.6g\n", -ext, -ext, ext, ext);
 	snaps_free(&s);
 
 	/* Fig. 1: the initial droplet thinned to every other lattice site, so that the
@@ -250,7 +245,7 @@ void write_select(struct ctx *c)
 			double scale = umax > 0 ? 1.8 * l0 / umax : 1;
 			double dec = pow(10, floor(log10(scale))), mant = scale / dec;
 			scale = (mant >= 5 ? 5 : mant >= 2 ? 2 : 1) * dec;
-			fprintf(f, "fig1_scale=%.3g\nfig1_umax=%.6g\nfig1_view='%.6g %.6g %.6g %.6g'\nfig1_radius=%.6g\n",
+			fprintf(f, "fig1_scale,%.3g\nfig1_umax,%.6g\nfig1_view,%.6g %.6g %.6g %.6g\nfig1_radius,%.6g\n",
 				scale, umax, -ext1 - 3 * l0, -ext1 - 3 * l0, ext1 + 3 * l0, ext1 + 3 * l0, 0.3 * l0);
 		}
 		free(sel);
@@ -266,10 +261,10 @@ void write_select(struct ctx *c)
 	if (!isfinite(teq) || teq <= 0 || teq > tlast)
 		teq = tlast;
 	m = s.n ? pick_times(&s, 0, teq, 6, idx) : 0;
-	fputs("fig7_snaps='", f);
+	fputs("fig7_snaps,", f);
 	for (int k = 0; k < m; k++)
 		fprintf(f, "%s%s", k ? " " : "", s.path[idx[k]]);
-	fputs("'\n", f);
+	fputc('\n', f);
 	fclose(f);
 
 	/* Fig. 8 data: surface particles and walls of the last snapshot. */

@@ -3,17 +3,20 @@
    OUT/results.json (written by `vv judge`), the run folders OUT/runs/<case>/<variant>/
    and reference/table1.ini. Writes
      OUT/report/values.tex          \newcommand macros and table rows for report/report.tex
-     OUT/figures/data/select.sh     which run folders and snapshots the figures use (sh)
+     OUT/figures/data/select.csv    which run folders and snapshots the figures use (key,value)
      OUT/figures/data/NAME.gp        scalars for the gnuplot scripts (have_* flags for missing)
      OUT/figures/data/NAME.dat, .csv columns for the gnuplot scripts
      OUT/figures/data/fig1.vtk      the initial droplet thinned for the velocity arrows
    Anything missing (no results.json, a key absent or null, no run folder) becomes
    "n/a" or a have_* = 0 flag and a visible note: the report must build from any state.
+   It runs once per build of the figures and the report (make figures, make report, make
+   verify), before figures/figures.sh and report/build.sh, which read what it wrote.
    Usage: report-values [--out DIR] [--table FILE]; DIR defaults to $REPORT_OUT or "out".
    This file is the command; values.h says which file does what. */
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "output.h"
 #include "values.h"
@@ -24,7 +27,8 @@ static void usage(FILE *f)
 	      "       report-values --glance [--gate FILE] [--paper FILE]\n"
 	      "Reads DIR/results.json, DIR/runs/<case>/<variant>/ and the Table 1 file (default\n"
 	      "reference/table1.ini) and writes DIR/report/values.tex (LaTeX macros) and\n"
-	      "DIR/figures/data/ (select.sh, *.gp, *.dat, fig1.vtk) for figures/figures.sh.\n"
+	      "DIR/figures/data/ (select.csv, *.gp, *.dat, fig1.vtk; what was there is removed) for\n"
+	      "figures/figures.sh; run it before figures.sh and report/build.sh.\n"
 	      "DIR defaults to $REPORT_OUT, else 'out'. Missing inputs become n/a, never an error.\n"
 	      "--glance prints the README's result at a glance, a Markdown block, from the recorded\n"
 	      "values of the gate file (default reference/gate.ini) and the paper's (reference/paper.ini).\n", f);
@@ -67,6 +71,15 @@ int main(int argc, char **argv)
 		fprintf(stderr, "report-values: cannot create %s or %s: %s\n", c.data, c.rep, strerror(errno));
 		return 1;
 	}
+	/* the data of a figure that cannot be made now must not survive from an earlier run */
+	int nold;
+	char **old = list_dir(c.data, &nold);
+	for (int i = 0; i < nold; i++) {
+		char f[PATHLEN + 80];
+		sfmt(f, sizeof f, "%s/%s", c.data, old[i]);
+		unlink(f);
+	}
+	free_list(old, nold);
 
 	char p[PATHLEN + 16];
 	struct mpf_error err = {0};

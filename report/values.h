@@ -57,7 +57,6 @@ int load_series(const char *path, struct data_series *s);
 int load_table(const char *path, struct data_series *s);
 int load_snap(const char *path, struct data_snap *s);
 int load_case(const char *path, struct data_case *dc);
-void sh_quote(FILE *f, const char *s);
 void gp_num(FILE *f, const char *name, double v);
 struct json_object *bench(const struct ctx *c, int b);
 /* results.json's check NAME ("capillary_rise.equilibrium"), or NULL */

@@ -214,14 +214,14 @@ results4() {
 EOF
 }
 
-build() { # build OUT: figures and report, as make report does; the output in OUT.log
+build() { # build OUT: values, figures and report, as make report does; the output in OUT.log
 	{
-		sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"
+		"$B/report-values" --out "$1" && sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"
 	} > "$1.log" 2>&1
 }
 
-report_only() { # report_only OUT: the report from the figures there are (faster)
-	sh "$src/report/build.sh" "$B" "$1" > "$1.log" 2>&1
+report_only() { # report_only OUT: the values and the report from the figures there are (faster)
+	{ "$B/report-values" --out "$1" && sh "$src/report/build.sh" "$B" "$1"; } > "$1.log" 2>&1
 }
 
 page1() { # page1 OUT: the text of the report's first page, blanks squeezed
@@ -307,8 +307,13 @@ check "study.tex is included" has "$all" "The study found reading S best"
 # --- 3. no results.json, then a malformed one ------------------------------------
 M=$tmp/missing
 run_folder "$M" droplet_oscillation s1 disk   # one run folder keeps this quick
+mkdir -p "$M/figures/data" && echo 1 > "$M/figures/data/fig4_stale.dat"
+sh "$src/report/build.sh" "$B" "$M" > "$M.log" 2>&1
+check "build.sh before report-values: fails and says so" \
+	sh -c "[ ! -s '$M/report.pdf' ] && grep -q 'no .*values.tex: run .*report-values' '$M.log'"
 build "$M"
 rc=$?
+check "report-values clears the figure data of an earlier build" test ! -e "$M/figures/data/fig4_stale.dat"
 check "no results.json: the report still builds" test "$rc" -eq 0 -a -s "$M/report.pdf"
 p=$(page1 "$M")
 check "no results.json: page one says NO VERDICT" has "$p" "Reproduction: NO VERDICT"

@@ -119,9 +119,11 @@ case "$two" in
 *) no "progress after the last run: '$two'" ;;
 esac
 # a run the plan does not list is said on stderr, and fails no make target
-"$B/vv" progress done "$tmp/two.csv" "$tmp/pst" c/s1 > "$tmp/pc.out" 2> "$tmp/pc.err"
-[ $? -eq 0 ] && grep -q "no run c/s1" "$tmp/pc.err" && ok "progress: an unknown run is a note, status 0" \
-	|| no "progress, unknown run: $(cat "$tmp/pc.err")"
+if "$B/vv" progress done "$tmp/two.csv" "$tmp/pst" c/s1 > "$tmp/pc.out" 2> "$tmp/pc.err" && grep -q "no run c/s1" "$tmp/pc.err"; then
+	ok "progress: an unknown run is a note, status 0"
+else
+	no "progress, unknown run: $(cat "$tmp/pc.err")"
+fi
 last=$(tail -n 1 "$d/series.csv" 2> /dev/null | cut -d, -f1)
 [ "$last" = "0.005" ] && ok "the redone series.csv ends at t_end (t = $last)" || no "series.csv ends at t = '$last'"
 [ -s "$d/final.vtk" ] && ok "final.vtk is written" || no "no final.vtk"

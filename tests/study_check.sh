@@ -37,8 +37,8 @@ has() { # has TEXT STRING...
 }
 # shellcheck disable=SC2317
 lacks() { ! has "$1" "$2" > /dev/null; }
-build() { # build OUT: figures and report, as make report does
-	{ sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"; } > "$1.log" 2>&1
+build() { # build OUT: values, figures and report, as make report does
+	{ "$B/report-values" --out "$1" && sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"; } > "$1.log" 2>&1
 }
 # section TEXT TITLE NEXT: the text of the report from TITLE up to NEXT
 section() {
@@ -104,7 +104,7 @@ check "fixture: no nan or inf reaches values.tex" sh -c "! grep -qwE 'nan|-nan|i
 X=$tmp/bad
 mkdir -p "$X/study"
 printf 'experiment,model\nbulk,manybody,extra\n' > "$X/study/methods.csv"
-sh "$src/report/build.sh" "$B" "$X" > "$X.log" 2>&1
+{ "$B/report-values" --out "$X" && sh "$src/report/build.sh" "$B" "$X"; } > "$X.log" 2>&1
 check "malformed methods.csv: the report still builds" test $? -eq 0 -a -s "$X/report.pdf"
 check "malformed methods.csv: the sections name the line" has "$(text_of "$X")" "methods.csv:2: more cells"
 
