@@ -32,7 +32,8 @@ static void usage(FILE *f)
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark; writes the runs' costs in particle-steps to\n"
-		"       FILE (CSV run,target,stamp,particle_steps; default STAMPS/plan-<subset>.csv).\n"
+		"       FILE (CSV run,target,stamp,particle_steps; default STAMPS/plan-<subset>.csv, with\n"
+		"       -s<N> and -r<K> for --first-seed N and --realisations K).\n"
 		"progress  make verify's progress lines, from the plan's COSTS (verify/vv_progress.c):\n"
 		"       start notes the pending runs (of the goals' cases for verify-<case>) in STATE,\n"
 		"       done adds RUN (case/variant) and prints the runs done and the time left.\n"
@@ -585,8 +586,10 @@ int main(int argc, char **argv)
 	}
 	nc = kept;
 	if (plan) {
+		/* the default names the plan: subset, and first seed and realisations if given */
 		char dflt[700];
-		snprintf(dflt, sizeof dflt, "%s/plan-%s.csv", stamps, subset);
+		snprintf(dflt, sizeof dflt, "%s/plan-%s%s%s%s%s.csv", stamps, subset, first_s ? "-s" : "",
+			 first_s ? first_s : "", real_s ? "-r" : "", real_s ? real_s : "");
 		rc = vv_plan(stdout, vc, nc, root, stamps, costs ? costs : dflt, &err) ? 2 : 0;
 		if (rc)
 			goto fail;
