@@ -149,14 +149,20 @@ fuzz: $(B)/fuzz/fuzz_case
 # pictures by build/render) from whatever out/results.json and out/runs/ hold;
 # `make report`: out/report.pdf (pdflatex of report/report.tex). Both build from any
 # state of out/ (missing or failed results show as n/a or in red), so both always run.
-# O=DIR points them at another output folder.
+# O=DIR points them at another output folder. report-values writes the numbers
+# (out/report/values.tex) and the figures' data (out/figures/data/) once for both; the
+# two scripts read them.
 REPORT_OBJ := $(patsubst %.c,$(B)/%.o,$(wildcard report/*.c))
 # libverify: --glance applies the gate (vv_gate.c) to the recorded values
 $(B)/report-values: $(REPORT_OBJ) $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS)
+# The figures' steps: the methods study's analysis where the study has run (a failure
+# is said in the report), the report's values and figure data, the figures
+FIGURE_STEPS = { [ ! -f $(O)/study/methods.csv ] || $(B)/vv study $(O)/study || :; } && \
+	$(B)/report-values --out $(O) && sh figures/figures.sh $(B) $(O)
 .PHONY: figures
 figures: $(B)/report-values $(B)/render $(B)/vv
-	@sh figures/figures.sh $(B) $(O)
+	@$(FIGURE_STEPS)
 report: figures
 	@sh report/build.sh $(B) $(O)
 # `make readme`: README.md's result at a glance, the block between its glance markers,
@@ -259,19 +265,20 @@ study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) $
 	@column -s, -t < $(O)/study/study.csv | cut -c1-200
 # --- end study ---
 
-bench: $(B)/mpf
+bench: $(B)/mpf $(B)/vv
 	@sh verify/bench.sh $(B)
 # the cost per particle-step against N, CHOLMOD simplicial and supernodal and AMG (10^3 to 10^5 particles;
 # about 40 minutes, most of it AMG at 10^5): a table, and out/bench/scale.dat for gnuplot
 .PHONY: bench-scale
-bench-scale: $(B)/mpf
+bench-scale: $(B)/mpf $(B)/vv
 	@mkdir -p $(O)/bench
 	@sh verify/bench_scale.sh $(B) $(O)/bench/scale.dat
 
 # --- verify (harness) ---
 # `make -j2 verify` runs every benchmark of verify/*.ini and judges them (VV_SUBSET=ci:
 # the subset each case file declares). `build/vv plan` writes the runs as targets into
-# $(B)/runs-<subset>.mk, regenerated when a case or reference file changes; each run
+# $(B)/runs-<subset>.mk and their costs into $(B)/runs-<subset>.csv (for the progress
+# lines), regenerated when a case or reference file changes; each run
 # depends on a stamp of its resolved parameters, so only what changed is re-run.
 # `make gate-ci` is the same on the CI subset (.ci/run; give it -j2). One make judges one
 # subset, so goals of both kinds in one command are refused (tests/deps_check.sh).
@@ -292,8 +299,10 @@ endif
 VV_SUBSET ?= full
 VV_CASES  := $(wildcard verify/*.ini)
 VV_MK     := $(B)/runs-$(VV_SUBSET)$(if $(VV_PLAN_OPTS),-r9).mk
+# the plan's runs and their costs in particle-steps, data for the progress lines (vv progress)
+VV_COSTS  := $(VV_MK:.mk=.csv)
 $(VV_MK): $(VV_CASES) $(wildcard reference/*.ini) $(B)/vv
-	$(B)/vv plan $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --stamps $(B)/stamps $(VV_PLAN_OPTS) > $@.tmp
+	$(B)/vv plan $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --stamps $(B)/stamps --costs $(VV_COSTS) $(VV_PLAN_OPTS) > $@.tmp
 	@mv $@.tmp $@
 ifneq ($(filter verify verify-% gate-ci study-error-bars,$(MAKECMDGOALS)),)
 -include $(VV_MK)
@@ -308,7 +317,7 @@ study-error-bars: $(B)/vv $(VV_RUNS)
 # red on page one); the judge's exit status is the target's.
 verify: $(B)/vv $(VV_RUNS) $(B)/report-values $(B)/render
 	@st=0; $(B)/vv judge $(VV_CASES) --subset $(VV_SUBSET) --runs $(O)/runs --out $(O)/results.json || st=$$?; \
-	sh figures/figures.sh $(B) $(O) && sh report/build.sh $(B) $(O) || { [ $$st -ne 0 ] || st=1; }; \
+	$(FIGURE_STEPS) && sh report/build.sh $(B) $(O) || { [ $$st -ne 0 ] || st=1; }; \
 	[ -f $(O)/report.pdf ] && echo "verify: $(O)/report.pdf, $(O)/results.json"; exit $$st
 gate-ci: verify
 # The gate's power and its false alarms (docs/gate.md): the CI subset with a = 0.0095 and

@@ -16,7 +16,7 @@ if [ $# -ne 1 ]; then
 fi
 B=$1
 src=$(cd "$(dirname "$0")/.." && pwd)
-for t in report-values render; do
+for t in report-values render vv; do
 	[ -x "$B/$t" ] || { echo "not ok - $B/$t is not built"; exit 1; }
 done
 B=$(cd "$B" && pwd)
@@ -37,8 +37,11 @@ has() { # has TEXT STRING...
 }
 # shellcheck disable=SC2317
 lacks() { ! has "$1" "$2" > /dev/null; }
-build() { # build OUT: figures and report, as make report does
-	{ sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"; } > "$1.log" 2>&1
+# the study's analysis where the study has run, as make figures does (it may fail: the
+# report then says why)
+analyse() { [ ! -f "$1/study/methods.csv" ] || "$B/vv" study "$1/study" || :; }
+build() { # build OUT: values, figures and report, as make report does
+	{ analyse "$1"; "$B/report-values" --out "$1" && sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"; } > "$1.log" 2>&1
 }
 # section TEXT TITLE NEXT: the text of the report from TITLE up to NEXT
 section() {
@@ -104,7 +107,7 @@ check "fixture: no nan or inf reaches values.tex" sh -c "! grep -qwE 'nan|-nan|i
 X=$tmp/bad
 mkdir -p "$X/study"
 printf 'experiment,model\nbulk,manybody,extra\n' > "$X/study/methods.csv"
-sh "$src/report/build.sh" "$B" "$X" > "$X.log" 2>&1
+{ analyse "$X"; "$B/report-values" --out "$X" && sh "$src/report/build.sh" "$B" "$X"; } > "$X.log" 2>&1
 check "malformed methods.csv: the report still builds" test $? -eq 0 -a -s "$X/report.pdf"
 check "malformed methods.csv: the sections name the line" has "$(text_of "$X")" "methods.csv:2: more cells"
 
