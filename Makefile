@@ -128,12 +128,12 @@ $(B)/.deps-fuzz: .ci/deps
 	@mkdir -p $(B)
 	@$(DEPS) fuzz
 	@touch $@
-$(B)/fuzz/fuzz_case: tests/fuzz_case.c solver/case.c solver/status.c solver/case.h solver/status.h \
+FUZZ_CASE_SRC := solver/case.c solver/case_keys.c solver/status.c
+$(B)/fuzz/fuzz_case: tests/fuzz_case.c $(FUZZ_CASE_SRC) solver/case.h solver/case_keys.h solver/status.h \
                      $(B)/.deps $(B)/.deps-fuzz
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) -std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
-	  -fno-sanitize-recover=all $(PKG_CFLAGS) -Isolver -o $@ tests/fuzz_case.c solver/case.c \
-	  solver/status.c $(PKG_LIBS)
+	  -fno-sanitize-recover=all $(PKG_CFLAGS) -Isolver -o $@ tests/fuzz_case.c $(FUZZ_CASE_SRC) $(PKG_LIBS)
 .PHONY: fuzz
 fuzz: $(B)/fuzz/fuzz_case
 	@rm -rf $(FUZZ_DIR)/root $(FUZZ_DIR)/seeds

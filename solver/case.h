@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Case files: plain `key = value` text read with libinih (house rule 5). One
-   table of keys (case.c) drives parsing, defaults, validation and --help. Keys in
+   table of keys (case_keys.c) drives parsing, defaults, validation and --help. Keys in
    a `[verify]` section belong to the V&V harness and are skipped here. */
 #ifndef MPF_CASE_H
 #define MPF_CASE_H

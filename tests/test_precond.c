@@ -8,7 +8,7 @@
 #include "amg.h"
 #include "testutil.h"
 
-#define TOL 1e-12   /* the case default (case.c says why) */
+#define TOL 1e-12   /* the case default (case_keys.c says why) */
 
 static int mpi_setup(void **state)
 {

@@ -102,7 +102,7 @@ static void test_gradients_pair_models(void **state)
 
 /* Frozen flat surface: a periodic film (periodic in x, free top and bottom) on the
    perfect lattice. rho_s of the outermost layer and the next fix the default
-   surface threshold (case.c); the surface energy per unit length of one surface
+   surface threshold (case_keys.c); the surface energy per unit length of one surface
    is docs/model.md's 0.076 (self excluded) and 0.063 (self included). */
 static void test_flat_surface(void **state)
 {
