@@ -595,6 +595,51 @@ static void test_table_guards(void **state)
 	free(t);
 }
 
+/* The readers from text (tests, make fuzz) read as the readers of files do: the suite's
+   case files, for both subsets, and its reference tables to the same structure; an
+   error names the name given for the file, with the line and the key */
+static void test_load_text(void **state)
+{
+	(void)state;
+	static struct vv_case a, b;
+	static struct vv_table ta, tb;
+	const char *files[] = { "verify/capillary_pressure.ini", "verify/capillary_rise.ini",
+				"verify/droplet_oscillation.ini", "verify/film.ini", "reference/gate.ini",
+				"reference/paper.ini" };
+	struct mpf_error err = { 0 };
+	for (size_t f = 0; f < sizeof files / sizeof files[0]; f++) {
+		char path[600], why[300];
+		snprintf(path, sizeof path, "%s/%s", SRCDIR, files[f]);
+		char *text = case_read_file(path, why, sizeof why);
+		if (!text)
+			fail_msg("%s", why);
+		if (f < 4) {
+			for (int ci = 0; ci < 2; ci++) {
+				const char *subset = ci ? "ci" : "full";
+				if (vv_case_load(&a, path, subset, &err) || vv_case_load_text(&b, text, path, subset, &err))
+					fail_msg("%s", err.msg);
+				assert_memory_equal(&a, &b, sizeof a);
+			}
+		} else {
+			if (vv_table_load(&ta, path, &err) || vv_table_load_text(&tb, text, path, &err))
+				fail_msg("%s", err.msg);
+			assert_true(ta.n > 0);
+			assert_memory_equal(&ta, &tb, sizeof ta);
+		}
+		free(text);
+	}
+	assert_int_not_equal(vv_case_load_text(&b, case_text("method = film\navg_window = 1\nbogus = 1\n"), "a/b.ini",
+					       "full", &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "[verify] key 'bogus': unknown key"));
+	assert_int_equal(strncmp(err.msg, "a/b.ini:", 8), 0);
+	err = (struct mpf_error){ 0 };
+	assert_int_not_equal(vv_table_load_text(&tb, "[regression]\nk_sd = 4\nslack = 2\n", "a/gate.ini", &err), MPF_OK);
+	assert_string_equal(err.msg, "a/gate.ini:3: unknown key 'slack' in section [regression]");
+	/* the same text under another name is a table of any keys */
+	assert_int_equal(vv_table_load_text(&tb, "[regression]\nk_sd = 4\nslack = 2\n", "a/paper.ini", &err), MPF_OK);
+	assert_string_equal(vv_table_get(&tb, "regression", "slack"), "2");
+}
+
 /* Regression: a gate line holds a new draw within k(nu) sqrt(se_rec^2 + se_new^2) of the
    recorded value; a reported line is shown and never fails the gate; an old-form or
    missing line fails; a passing check recorded as "pass" must keep passing; a failing
@@ -1070,6 +1115,7 @@ int main(void)
 		cmocka_unit_test(test_energy_measures),
 		cmocka_unit_test(test_galilean_value),
 		cmocka_unit_test_setup_teardown(test_case_errors, tmp_setup, tmp_teardown),
+		cmocka_unit_test(test_load_text),
 		cmocka_unit_test_setup_teardown(test_case_runs, tmp_setup, tmp_teardown),
 		cmocka_unit_test(test_gate_k),
 		cmocka_unit_test_setup_teardown(test_case_end_window, tmp_setup, tmp_teardown),

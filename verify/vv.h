@@ -74,8 +74,14 @@ struct vv_run {
 	char message[256];
 };
 
-/* --- cases and plans (vv_case.c) --- */
+/* --- cases (vv_case.c) and plans (vv_plan.c) --- */
+/* The case file and its [verify] section for the subset ("full" or "ci"); an error
+   names the file (and its line and key where it has them). */
 int vv_case_load(struct vv_case *vc, const char *path, const char *subset, struct mpf_error *err);
+/* The same from the file's text (tests, make fuzz); name stands for the file: in
+   messages, and includes resolve from its folder. */
+int vv_case_load_text(struct vv_case *vc, const char *text, const char *name, const char *subset,
+		      struct mpf_error *err);
 int vv_case_has_check(const struct vv_case *vc, const char *check);
 /* Whether word is one of the blank-separated words of list (NULL list: no). */
 int vv_word_in(const char *list, const char *word);
@@ -240,13 +246,17 @@ double vv_max_drift(const double *a, size_t n);
 int vv_check_case(const struct vv_case *vc, struct vv_run *runs, int nruns, const struct vv_bench *b,
 		  const char *datadir, struct vv_checks *ck, struct mpf_error *err);
 
-/* --- the gate (vv_gate.c) --- */
+/* --- the reference tables (vv_table.c) and the gate (vv_gate.c) --- */
 #define VV_MAX_ENTRIES 256
 struct vv_table {                  /* "[section] key = value" of a reference file */
 	int n;
 	char sec[VV_MAX_ENTRIES][32], key[VV_MAX_ENTRIES][64], val[VV_MAX_ENTRIES][128];
 };
+/* A reference file (a file named gate.ini: only the gate's keys); an error names the
+   file (and its line where it has one). */
 int vv_table_load(struct vv_table *t, const char *path, struct mpf_error *err);
+/* The same from the file's text (tests, make fuzz); name stands for the file. */
+int vv_table_load_text(struct vv_table *t, const char *text, const char *name, struct mpf_error *err);
 const char *vv_table_get(const struct vv_table *t, const char *sec, const char *key);
 double vv_table_num(const struct vv_table *t, const char *sec, const char *key);
 
