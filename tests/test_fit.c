@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Unit tests for verify/fit.c on synthetic data with known answers.
+/* Unit tests for verify/fit.c, fit_damped.c and fit_nls.c on synthetic data with
+ * known answers.
  *
  * Tolerances follow from the noise and the number of points:
  *  - a fitted parameter must lie within K_SIGMA of its own reported 1-sigma
