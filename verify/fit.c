@@ -119,17 +119,16 @@ static int circle_df(const gsl_vector *q, void *params, gsl_matrix *J)
     return GSL_SUCCESS;
 }
 
-/* The caller's points and results, and the centroid and scale between them. */
+/* The results, and the centroid and scale between the caller's points and the fit's. */
 struct circle_ctx {
-    const double *x, *y;
     struct fit_circle *out;
     double xbar, ybar, s, s2;
 };
 
-static int circle_scale(void *ctx, size_t n, double *u, double *v, double *q0)
+static int circle_scale(void *ctx, const double *x, const double *y, size_t n, double *u, double *v,
+                        double *q0)
 {
     struct circle_ctx *c = ctx;
-    const double *x = c->x, *y = c->y;
     const double xbar = gsl_stats_mean(x, 1, n), ybar = gsl_stats_mean(y, 1, n);
     double s2 = 0.0;
     for (size_t i = 0; i < n; i++)
@@ -202,8 +201,8 @@ int fit_circle(const double *x, const double *y, size_t n, struct fit_circle *ou
     if (!x || !y || !out || n < 4 || !fit_all_finite(x, n) || !fit_all_finite(y, n))
         return FIT_EINPUT;
     static const struct fit_nls_model m = {CIRCLE_NPAR, circle_f, circle_df, circle_scale, circle_unscale};
-    struct circle_ctx c = {x, y, out, 0.0, 0.0, 0.0, 0.0};
-    return fit_nls(&m, n, &c);
+    struct circle_ctx c = {out, 0.0, 0.0, 0.0, 0.0};
+    return fit_nls(&m, x, y, n, &c);
 }
 
 /* Statistics: the mean's standard error corrected for correlation by blocking, the

@@ -240,17 +240,16 @@ static double wrap_phase(double ph)
     return ph <= -M_PI ? ph + 2.0 * M_PI : ph;
 }
 
-/* The caller's data and results, and the scales between them. */
+/* The results, and the scales between the caller's data and the fit's. */
 struct damped_ctx {
-    const double *t, *y;
     struct fit_damped *out;
     double t0, T, ybar, ys;
 };
 
-static int damped_scale(void *ctx, size_t n, double *tau, double *z, double *q0)
+static int damped_scale(void *ctx, const double *t, const double *y, size_t n, double *tau,
+                        double *z, double *q0)
 {
     struct damped_ctx *x = ctx;
-    const double *t = x->t, *y = x->y;
     const double t0 = t[0], T = t[n - 1] - t[0];
     const double ybar = gsl_stats_mean(y, 1, n);
     const double ys = gsl_stats_sd_m(y, 1, n, ybar);
@@ -331,6 +330,6 @@ int fit_damped_sinusoid(const double *t, const double *y, size_t n, struct fit_d
         if (!(t[i] > t[i - 1]))
             return FIT_EINPUT;
     static const struct fit_nls_model m = {DAMPED_NPAR, damped_f, damped_df, damped_scale, damped_unscale};
-    struct damped_ctx x = {t, y, out, 0.0, 0.0, 0.0, 0.0};
-    return fit_nls(&m, n, &x);
+    struct damped_ctx x = {out, 0.0, 0.0, 0.0, 0.0};
+    return fit_nls(&m, t, y, n, &x);
 }

@@ -129,7 +129,7 @@ done:
 }
 
 
-static int nls_run(const struct fit_nls_model *m, size_t n, void *ctx)
+static int nls_run(const struct fit_nls_model *m, const double *x, const double *y, size_t n, void *ctx)
 {
     const size_t p = m->p;
     int rc;
@@ -141,7 +141,7 @@ static int nls_run(const struct fit_nls_model *m, size_t n, void *ctx)
         goto done;
     }
     double *v = u + n, q0[FIT_NLS_PMAX];
-    rc = m->scale(ctx, n, u, v, q0);
+    rc = m->scale(ctx, x, y, n, u, v, q0);
     if (rc)
         goto done;
     for (size_t i = 0; i < p; i++)
@@ -167,10 +167,10 @@ done:
     return rc;
 }
 
-int fit_nls(const struct fit_nls_model *m, size_t n, void *ctx)
+int fit_nls(const struct fit_nls_model *m, const double *x, const double *y, size_t n, void *ctx)
 {
     gsl_error_handler_t *prev = gsl_set_error_handler_off();
-    int rc = nls_run(m, n, ctx);
+    int rc = nls_run(m, x, y, n, ctx);
     gsl_set_error_handler(prev);
     return rc;
 }
