@@ -112,13 +112,16 @@ test-sanitize:
 	  $(MAKE) --no-print-directory B=$(B)/san CFLAGS='$(SAN_FLAGS)' test
 
 # --- fuzzing ---
-# `make fuzz`: libFuzzer (clang, with ASan and UBSan) on the case parser,
-# tests/fuzz_case.c, for FUZZ_TIME seconds (make fuzz FUZZ_TIME=600). The corpus,
-# $(B)/fuzz/corpus, grows from the seeds verify/*.ini, verify/study/*.ini and
-# reference/*.ini. The text is parsed from memory; relative includes resolve into
-# $(B)/fuzz/root (copies of reference/*.ini). A crash or a hang (over 10 s) stops it
-# with status 1 and the input in $(B)/fuzz/crash-* or timeout-*; re-run one with
-# $(B)/fuzz/fuzz_case FILE. Its packages (clang, libFuzzer) come with .ci/deps fuzz.
+# `make fuzz`: libFuzzer (clang, with ASan and UBSan) on the readers of ini text, for
+# FUZZ_TIME seconds in all (make fuzz FUZZ_TIME=600), half each: the case parser,
+# tests/fuzz_case.c, then the harness's [verify] section and the gate's reference
+# tables, tests/fuzz_vv.c. Their corpora, $(B)/fuzz/corpus and corpus-vv, grow from
+# the seeds verify/*.ini, verify/study/*.ini and reference/*.ini. The text is parsed
+# from memory; relative includes resolve into $(B)/fuzz/root (copies of
+# reference/*.ini). A crash or a hang (over 10 s) stops it with status 1 and the input
+# in $(B)/fuzz/crash-* or timeout-* (fuzz_vv: vv-crash-*, vv-timeout-*); re-run one
+# with $(B)/fuzz/fuzz_case FILE (or fuzz_vv). Its packages (clang, libFuzzer) come with
+# .ci/deps fuzz.
 FUZZ_TIME  := 60
 FUZZ_CC    := clang
 # tests/fuzz_found: inputs that once failed (a file per finding), replayed by every run
@@ -128,21 +131,31 @@ $(B)/.deps-fuzz: .ci/deps
 	@mkdir -p $(B)
 	@$(DEPS) fuzz
 	@touch $@
+# what each target is built from: the case reader; with it, the harness's readers and
+# the methods' registry (vv_bench.c; fuzz_vv.c stands in for the judges it names)
 FUZZ_CASE_SRC := solver/case.c solver/case_keys.c solver/status.c
-$(B)/fuzz/fuzz_case: tests/fuzz_case.c $(FUZZ_CASE_SRC) solver/case.h solver/case_keys.h solver/status.h \
-                     $(B)/.deps $(B)/.deps-fuzz
+FUZZ_VV_SRC   := verify/vv_case.c verify/vv_table.c verify/vv_bench.c $(FUZZ_CASE_SRC)
+FUZZ_HDR      := $(wildcard solver/*.h data/*.h verify/*.h) tests/fuzz.h
+$(B)/fuzz/fuzz_case: tests/fuzz_case.c $(FUZZ_CASE_SRC)
+$(B)/fuzz/fuzz_vv: tests/fuzz_vv.c $(FUZZ_VV_SRC)
+$(B)/fuzz/fuzz_case $(B)/fuzz/fuzz_vv: $(FUZZ_HDR) $(B)/.deps $(B)/.deps-fuzz
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) -std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fsanitize=fuzzer,address,undefined \
-	  -fno-sanitize-recover=all $(PKG_CFLAGS) -Isolver -o $@ tests/fuzz_case.c $(FUZZ_CASE_SRC) $(PKG_LIBS)
+	  -fno-sanitize-recover=all $(PKG_CFLAGS) -Isolver -Idata -Iverify -o $@ $(filter %.c,$^) $(PKG_LIBS)
+# one target's run: $(1) its name, $(2) its seconds, $(3) the suffix of its corpus and
+# the prefix of its findings
+fuzz_run = CASE_FUZZ_ROOT=$(FUZZ_DIR)/root $(B)/fuzz/$(1) -max_total_time=$(2) -timeout=10 \
+	  -max_len=8192 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=$(FUZZ_DIR)/$(3:-%=%-) \
+	  $(FUZZ_DIR)/corpus$(3) $(FUZZ_DIR)/seeds
 .PHONY: fuzz
-fuzz: $(B)/fuzz/fuzz_case
+fuzz: $(B)/fuzz/fuzz_case $(B)/fuzz/fuzz_vv
 	@rm -rf $(FUZZ_DIR)/root $(FUZZ_DIR)/seeds
-	@mkdir -p $(FUZZ_DIR)/root/verify $(FUZZ_DIR)/root/reference $(FUZZ_DIR)/seeds $(FUZZ_DIR)/corpus
+	@mkdir -p $(FUZZ_DIR)/root/verify $(FUZZ_DIR)/root/reference $(FUZZ_DIR)/seeds $(FUZZ_DIR)/corpus \
+	  $(FUZZ_DIR)/corpus-vv
 	@cp reference/*.ini $(FUZZ_DIR)/root/reference/
 	@for f in $(FUZZ_SEEDS); do cp $$f $(FUZZ_DIR)/seeds/$$(echo $$f | tr / _); done  # verify/film.ini and verify/study/film.ini both
-	CASE_FUZZ_ROOT=$(FUZZ_DIR)/root $(B)/fuzz/fuzz_case -max_total_time=$(FUZZ_TIME) -timeout=10 \
-	  -max_len=8192 -close_fd_mask=2 -print_final_stats=1 -artifact_prefix=$(FUZZ_DIR)/ \
-	  $(FUZZ_DIR)/corpus $(FUZZ_DIR)/seeds
+	$(call fuzz_run,fuzz_case,$$(( $(FUZZ_TIME) - $(FUZZ_TIME) / 2 )),)
+	$(call fuzz_run,fuzz_vv,$$(( $(FUZZ_TIME) / 2 )),-vv)
 
 # --- report ---
 # `make figures`: out/figures/*.png and *.pdf (gnuplot scripts figures/*.gp, particle
@@ -332,7 +345,8 @@ clean:
 #:   make test             unit tests (cmocka) and the fast shell checks: about 1 min
 #:   make test-sanitize    make test again built with ASan and UBSan in build/san (in .ci/run,
 #:                         deps, test, test-sanitize and fuzz take about 4 min together)
-#:   make fuzz             libFuzzer on the case parser for FUZZ_TIME seconds (60), after a clang build
+#:   make fuzz             libFuzzer on the case parser and the harness's ini readers for
+#:                         FUZZ_TIME seconds (60) in all, after a clang build
 #:   make -j2 gate-ci      the CI subset (16 runs), judged against reference/gate.ini, with
 #:                         out/results.json and out/report.pdf: about 12 min (.ci/run: 15 min)
 #:   make -j2 verify       the full benchmarks (25 runs), judged, out/results.json, out/report.pdf:

@@ -171,9 +171,7 @@ char *case_read_file(const char *path, char *why, size_t whylen)
 	return text;
 }
 
-/* libinih reads a line in pieces of CASE_MAX_LINE characters and takes the rest of a
-   longer line for further lines; refuse such a line instead, naming its key. */
-static int check_lines(struct parse_ctx *x, const char *name, const char *text)
+int case_check_lines(const char *text, const char *name, struct mpf_error *err)
 {
 	int line = 1;
 	for (const char *p = text; *p; line++) {
@@ -187,9 +185,9 @@ static int check_lines(struct parse_ctx *x, const char *name, const char *text)
 			while (k1 > k0 && isspace((unsigned char)k1[-1]))
 				k1--;
 			if (k1 > k0)
-				return mpf_fail(x->err, MPF_EINPUT, "%s:%d: key '%.*s': line longer than %d characters",
+				return mpf_fail(err, MPF_EINPUT, "%s:%d: key '%.*s': line longer than %d characters",
 						name, line, (int)(k1 - k0 > 60 ? 60 : k1 - k0), k0, CASE_MAX_LINE);
-			return mpf_fail(x->err, MPF_EINPUT, "%s:%d: line longer than %d characters", name, line,
+			return mpf_fail(err, MPF_EINPUT, "%s:%d: line longer than %d characters", name, line,
 					CASE_MAX_LINE);
 		}
 		p += len + (e != NULL);
@@ -199,7 +197,7 @@ static int check_lines(struct parse_ctx *x, const char *name, const char *text)
 
 static int parse_text(struct parse_ctx *x, const char *name, const char *text)
 {
-	int st = check_lines(x, name, text);
+	int st = case_check_lines(text, name, x->err);
 	if (st)
 		return st;
 	x->file = name;

@@ -98,6 +98,12 @@ int case_load_string(struct case_params *c, const char *text, const char *name,
    CASE_MAX_BYTES, holding a NUL byte, or unreadable. Never blocks on a FIFO. */
 char *case_read_file(const char *path, char *why, size_t whylen);
 
+/* libinih reads a line in pieces of CASE_MAX_LINE characters and takes the rest of a
+   longer line for further lines (in a comment's tail, a key); refuse such a line
+   instead: an error "NAME:LINE: key 'KEY': line longer than ..." (the key, if the line
+   has one). The case reader checks its texts so; other readers of ini text should. */
+int case_check_lines(const char *text, const char *name, struct mpf_error *err);
+
 /* Check required keys and cross-key constraints, resolve kappa/lambda from the reading. */
 int case_finish(struct case_params *c, const char *name, struct mpf_error *err);
 

@@ -2,7 +2,8 @@
 /* libFuzzer target for the case parser (make fuzz): arbitrary bytes as a
    case file. Properties checked on every input:
      - the parser returns (no crash, no hang: libFuzzer's -timeout), and an error has
-       a message that names the file;
+       a message that names the file, and where it names a line and a key, a line
+       and a key of the text (tests/fuzz.h);
      - a case that parses is written by case_write and parsed again to the same
        text (case_write is the provenance of every run, case.txt and the stamps).
    The text is parsed from memory under the name $CASE_FUZZ_ROOT/verify/fuzz.ini, a
@@ -15,19 +16,15 @@
 #include <string.h>
 
 #include "case.h"
+#include "fuzz.h"
 
-static char name[4096] = "/nonexistent/verify/fuzz.ini";
-
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+static char name[4096];
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
 	(void)argc;
 	(void)argv;
-	const char *root = getenv("CASE_FUZZ_ROOT");
-	if (root && *root)
-		snprintf(name, sizeof name, "%s/verify/fuzz.ini", root);
+	fuzz_name(name, sizeof name, "verify/fuzz.ini");
 	return 0;
 }
 
@@ -46,23 +43,18 @@ static char *written(const struct case_params *c)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	if (size > CASE_MAX_BYTES)
-		return 0;                 /* files that large are refused before parsing */
-	char *text = malloc(size + 1);
+	char *text = fuzz_text(data, size);
 	if (!text)
 		return 0;
-	memcpy(text, data, size);
-	text[size] = '\0';            /* a NUL inside ends the text, as for a string */
 	struct case_params c;
 	struct mpf_error err = { 0 };
 	case_defaults(&c);
 	int st = case_load_string(&c, text, name, &err);
+	if (st)
+		fuzz_check_error(&err, name, text);
 	free(text);
-	if (st) {
-		if (!err.msg[0] || !memchr(err.msg, '\0', sizeof err.msg))
-			abort();          /* an error without a message */
+	if (st)
 		return 0;
-	}
 	char *once = written(&c);
 	struct case_params c2;
 	struct mpf_error err2 = { 0 };

@@ -570,7 +570,9 @@ static void test_methods_collect(void **state)
 
 /* gate.ini, paper.ini and a case's [verify] section are read as the solver reads its case
    files: a directory or a file past CASE_MAX_BYTES is refused with the reason (before, a
-   directory loaded as an empty table, and a FIFO would have waited for a writer) */
+   directory loaded as an empty table, and a FIFO would have waited for a writer), and so
+   is a line longer than libinih's buffer (make fuzz: a long comment's tail was read as a
+   key of its own, on a line the file does not have) */
 static void test_table_guards(void **state)
 {
 	(void)state;
@@ -588,6 +590,12 @@ static void test_table_guards(void **state)
 	err = (struct mpf_error){ 0 };
 	assert_int_not_equal(vv_table_load(t, path, &err), MPF_OK);
 	assert_non_null(strstr(err.msg, "larger than"));
+	char text[400];
+	snprintf(text, sizeof text, "#%0198d x = 1\n[band]\nsigma_min = 0.033\nsigma_max = 0.048\n", 0);
+	err = (struct mpf_error){ 0 };
+	assert_int_not_equal(vv_table_load_text(t, text, "a/paper.ini", &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "a/paper.ini:1: "));
+	assert_non_null(strstr(err.msg, "line longer than"));
 	struct vv_case vc;
 	err = (struct mpf_error){ 0 };
 	assert_int_not_equal(vv_case_load(&vc, "/tmp", "full", &err), MPF_OK);

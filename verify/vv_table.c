@@ -44,12 +44,9 @@ static int thandler(void *user, const char *sec, const char *key, const char *va
 	return 1;
 }
 
-/* vv_table_load and vv_table_load_text: the table from text, the file's (read as the
-   solver reads its case files: a regular file of bounded size, never waiting on a FIFO)
-   when text is NULL; gate.ini has a fixed set of keys, paper.ini is a table of numbers
-   by benchmark */
-static int table_from(struct vv_table *t, const char *path, const char *text, struct mpf_error *err)
+int vv_table_load_text(struct vv_table *t, const char *text, const char *name, struct mpf_error *err)
 {
+	/* gate.ini has a fixed set of keys; paper.ini is a table of numbers by benchmark */
 	static const char *const gate_keys[] = { "regression.enforced", "regression.k_sd", "regression.rel_floor",
 						 "regression.alpha", "regression.max_rel",
 						 "consistency.enforced", "consistency.benchmarks", "consistency.max_over_min",
@@ -58,31 +55,32 @@ static int table_from(struct vv_table *t, const char *path, const char *text, st
 						 "theory.enforced", "theory.subsets", "theory.benchmarks", "theory.starts",
 						 "reproduction.enforced", "reproduction.benchmarks",
 						 "expected.full.*", "expected.ci.*", NULL };
-	const char *base = strrchr(path, '/');
+	const char *base = strrchr(name, '/');
 	memset(t, 0, sizeof *t);
-	struct tctx x = { .t = t, .allowed = strcmp(base ? base + 1 : path, "gate.ini") ? NULL : gate_keys };
-	char *own = NULL;
-	if (!text) {
-		char why[300];
-		text = own = case_read_file(path, why, sizeof why);
-		if (!text)
-			return mpf_fail(err, MPF_EIO, "%s", why);
-	}
+	struct tctx x = { .t = t, .allowed = strcmp(base ? base + 1 : name, "gate.ini") ? NULL : gate_keys };
+	/* a line past libinih's buffer would be read as two, its tail as a key */
+	int st = case_check_lines(text, name, err);
+	if (st)
+		return st;
 	int rc = ini_parse_string(text, thandler, &x);
-	free(own);
 	if (rc)
-		return mpf_fail(err, MPF_EINPUT, "%s:%d: %s", path, rc, x.msg[0] ? x.msg : "syntax error");
+		return mpf_fail(err, MPF_EINPUT, "%s:%d: %s", name, rc, x.msg[0] ? x.msg : "syntax error");
 	return MPF_OK;
 }
 
 int vv_table_load(struct vv_table *t, const char *path, struct mpf_error *err)
 {
-	return table_from(t, path, NULL, err);
-}
-
-int vv_table_load_text(struct vv_table *t, const char *text, const char *name, struct mpf_error *err)
-{
-	return table_from(t, name, text, err);
+	/* read as the solver reads its case files (a regular file of bounded size, never
+	   waiting on a FIFO), then parsed from the text */
+	char why[300];
+	char *text = case_read_file(path, why, sizeof why);
+	if (!text) {
+		memset(t, 0, sizeof *t);
+		return mpf_fail(err, MPF_EIO, "%s", why);
+	}
+	int st = vv_table_load_text(t, text, path, err);
+	free(text);
+	return st;
 }
 
 const char *vv_table_get(const struct vv_table *t, const char *sec, const char *key)
