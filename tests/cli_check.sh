@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Command-line checks of build/mpf: bad case files give a clear message and a
+# Command-line checks of build/mpf (and of build/vv calibrate, near the end): bad case files give a clear message and a
 # non-zero status (never a crash), --help works, and the same case run with 1 and
 # 2 threads gives byte-identical series.csv (house rule 12).
 B=${1:-build}
@@ -69,6 +69,21 @@ fails "non-converging solve" "step 1, t = 0.001: cg did not reach" "linear_solve
 preconditioner = none
 max_iterations = 3
 strain_rate = 1"
+
+# vv calibrate, the methods study's calibration (verify/study/methods.sh): two film rows of
+# sigma 0.0752 +- 0.0021 and 0.0851 +- 0.0019: mean 0.08015, se sqrt(sd^2 / 2) = 0.00495
+row() { printf 'calibration,film,manybody,full_implicit,0.01,0.001,0.032,nan,1,%s,film_stress,%s,%s,nan,%s,%s,65,3600000,0.74,0.05,0.001,1e-13,0.01,nan,0.001,0.0001,0.002,0.0002,methods/c\n' "$@"; }
+{ row 1 ok none 0.0752 0.0021; row 2 failed energy 0.0851 0.0019; } > "$T/rows.csv"
+printf 'model,strength_lattice,sigma_trial,sigma_trial_err,strength,sigma,sigma_err,target,target_err\npairwise,2,0.08,0.001,2.5,0.1,0.001,0.0816,0.017\ncsf,nan,nan,nan,0.15,nan,nan,0.0816,0.017\n' > "$T/cal.csv"
+[ "$("$B/vv" calibrate combine "$T/rows.csv")" = "0.08015 0.00495" ] && ok "vv calibrate combine: mean and se of the realisations" || no "vv calibrate combine: $("$B/vv" calibrate combine "$T/rows.csv" 2>&1)"
+[ "$("$B/vv" calibrate strength 0.0801 0.37)" = 0.216486 ] && [ "$("$B/vv" calibrate secant 0.2165 0.0712 0.0801)" = 0.243563 ] \
+  && ok "vv calibrate strength and secant" || no "vv calibrate strength, secant"
+[ "$("$B/vv" calibrate cell "$T/cal.csv" strength csf)" = 0.15 ] && [ "$("$B/vv" calibrate cell "$T/cal.csv" target)" = 0.0816 ] \
+  && ok "vv calibrate cell: by column and model" || no "vv calibrate cell"
+[ "$("$B/vv" calibrate last "$T/rows.csv" cause)" = energy ] && [ "$("$B/vv" calibrate last "$T/rows.csv" status)" = failed ] \
+  && ok "vv calibrate last: the last row's cells by name" || no "vv calibrate last"
+"$B/vv" calibrate cell "$T/cal.csv" strength tm > /dev/null 2> "$T/msg"; st=$?
+[ "$st" -eq 1 ] && grep -q "no row of model 'tm'" "$T/msg" && ok "vv calibrate cell: a missing model is said" || no "vv calibrate cell tm: $st"
 
 # determinism across thread counts
 printf '%s\nfluid_disk = 0 0 0.1\nstrain_rate = 1\nt_end = 0.05\noutput_every = 0.005\njitter = 0.05\n' "$TABLE" > "$T/det.ini"

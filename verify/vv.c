@@ -29,6 +29,8 @@ static void usage(FILE *f)
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
 		"       vv methods OUT [--starts N | --no-theory]\n"
 		"       vv study OUT [--table FILE]\n"
+		"       vv calibrate combine ROWS... | strength TARGET GAMMA | secant S1 SIGMA1 TARGET |\n"
+		"                cell FILE COLUMN [MODEL] | last ROWS COLUMN\n"
 		"       vv states film|drop DIR | vv variant DIR NAME SETTINGS | vv variant --header\n"
 		"       vv adopt STUDY.csv OUT.csv\n"
 		"       vv progress start COSTS STATE [GOAL...] | vv progress done COSTS STATE RUN\n"
@@ -70,6 +72,10 @@ static void usage(FILE *f)
 		"       stress and energy, solver/theory.c, from N starts of the minimiser, default 6)\n"
 		"       with err_theory = |sigma / stress - 1| (verify/vv_methods.c); --no-theory leaves\n"
 		"       those columns nan.\n"
+		"calibrate  the methods study's calibration (verify/vv_calib.c): the mean and standard\n"
+		"       error of sigma over a film's realisations (row.csv lines, vv_combine's rule), the\n"
+		"       lattice's first guess TARGET / GAMMA, the secant step S1 TARGET / SIGMA1, a cell of\n"
+		"       calibration.csv by column and model, a cell of a row file's last row by column.\n"
 		"study  the methods study's analysis (verify/vv_study.c), OUT/methods.csv,\n"
 		"       OUT/calibration.csv and the rows' series.csv into OUT/analysis.json: the bulk\n"
 		"       pressure's line fits, momentum drifts, the stability map against the capillary\n"
@@ -272,6 +278,8 @@ int main(int argc, char **argv)
 		return coverage_main(argc, argv);
 	if (!strcmp(argv[1], "study"))
 		return vv_study_main(argc, argv);
+	if (!strcmp(argv[1], "calibrate"))
+		return vv_calibrate_main(argc, argv);
 	if (!strcmp(argv[1], "states"))
 		return vv_states_main(argc, argv);
 	if (!strcmp(argv[1], "variant"))
@@ -319,7 +327,7 @@ int main(int argc, char **argv)
 		return vv_field_main(argc, argv);
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods, study, states, variant, adopt, progress, cost or field)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods, study, calibrate, states, variant, adopt, progress, cost or field)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";

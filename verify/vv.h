@@ -477,4 +477,7 @@ void vv_paper_match(struct json_object *j, const struct vv_bench *b, const struc
    sqrt(chi2 / dof) (NaN without any), dof in *dof */
 double vv_errbar_pool(const struct vv_bench *b, int nc, int *dof);
 
+/* vv calibrate (vv_calib.c): the methods study's calibration arithmetic and lookups */
+int vv_calibrate_main(int argc, char **argv);
+
 #endif

@@ -66,8 +66,8 @@ film_pair() {
 model_sets() { # MODEL OUT
 	case $1 in
 	manybody) echo "" ;;
-	pairwise|tm) echo "surface_model=$1;pair_strength=$(awk -F, -v m="$1" '$1 == m { print $5 }' "$2/calibration.csv")" ;;
-	csf) echo "surface_model=csf;csf_sigma=$(awk -F, -v m="$1" '$1 == m { print $5 }' "$2/calibration.csv")" ;;
+	pairwise|tm) echo "surface_model=$1;pair_strength=$("$B/vv" calibrate cell "$2/calibration.csv" strength "$1")" ;;
+	csf) echo "surface_model=csf;csf_sigma=$("$B/vv" calibrate cell "$2/calibration.csv" strength csf)" ;;
 	esac
 }
 
@@ -95,17 +95,15 @@ row() {
 	# the energy criterion's reference: E_kin(0) + sigma L with the calibration's target
 	# (vv_row.c); the many-body calibration films themselves come before it
 	es=""
-	[ -f "$out/calibration.csv" ] && es="--esigma $(awk -F, 'NR == 2 { print $8 }' "$out/calibration.csv")"
+	[ -f "$out/calibration.csv" ] && es="--esigma $("$B/vv" calibrate cell "$out/calibration.csv" target)"
 	[ -n "$methods_target" ] && es="--esigma $methods_target"
 	v=$("$B/vv" row "$dir" $opts $es)
 	rel=methods/${dir#"$out"/}
 	echo "$exp,$scene,$model,$integ,$(num "$(casekey "$dir" l0)"),$(num "$(casekey "$dir" dt)"),$(num "$(casekey "$dir" res)"),$R,$(num "$str"),$seed,$m,$v,$rel"
 }
 
-film_sigma() { # mean and se over the realisations' rows (fields 15, 16 of a row: sigma, sigma_err)
-	cat "$@" | awk -F, '{ x[NR] = $15; e[NR] = $16; s += $15 } END {
-		n = NR; m = s / n; for (k = 1; k <= n; k++) { v += (x[k] - m)^2; w += e[k]^2 }
-		sd2 = n > 1 ? v / (n - 1) : 0; w /= n; printf "%.6g %.3g\n", m, sqrt((sd2 > w ? sd2 : w) / n) }'
+film_sigma() { # mean and se of sigma over the realisations' rows (vv_combine's rule)
+	"$B/vv" calibrate combine "$@"
 }
 
 case "$1" in
@@ -151,12 +149,12 @@ calibrate)
 	echo "model,strength_lattice,sigma_trial,sigma_trial_err,strength,sigma,sigma_err,target,target_err" > "$O/calibration.csv.tmp"
 	for model in pairwise tm; do
 		g1=$("$B/mpf" "$here/methods/film.ini" --set surface_model=$model --set pair_strength=1 --lattice-gamma)
-		s1=$(awk -v t="$target" -v g="$g1" 'BEGIN { printf "%.6g", t / g }')
+		s1=$("$B/vv" calibrate strength "$target" "$g1")
 		echo "methods: calibration: $model, lattice guess $s1 (gamma_1 = $g1)" >&2
 		film_pair $model ${model}_trial "surface_model=$model;pair_strength=$s1" > "$O/calibration/${model}_trial.tmp"
 		set -- $(film_sigma "$O/calibration/${model}_trial.tmp")
 		sig1=$1 err1=$2
-		s=$(awk -v s1="$s1" -v t="$target" -v x="$sig1" 'BEGIN { printf "%.6g", s1 * t / x }')
+		s=$("$B/vv" calibrate secant "$s1" "$sig1" "$target")
 		echo "methods: calibration: $model, film sigma $sig1 at $s1 -> strength $s" >&2
 		film_pair $model $model "surface_model=$model;pair_strength=$s" >> "$O/calibration/rows.tmp"
 		grep ",$model," "$O/calibration/rows.tmp" > "$O/calibration/${model}_check.tmp"
@@ -164,7 +162,7 @@ calibrate)
 		echo "$model,$s1,$sig1,$err1,$s,$1,$2,$target,$target_err" >> "$O/calibration.csv.tmp"
 	done
 	g1=$("$B/mpf" "$here/methods/film.ini" --set surface_model=csf --set csf_sigma=1 --lattice-gamma)
-	s1=$(awk -v t="$target" -v g="$g1" 'BEGIN { printf "%.6g", t / g }')
+	s1=$("$B/vv" calibrate strength "$target" "$g1")
 	echo "methods: calibration: csf, csf_sigma = $s1 (the lattice face carries $g1 of the colour jump)" >&2
 	echo "csf,$s1,nan,nan,$s1,nan,nan,$target,$target_err" >> "$O/calibration.csv.tmp"
 	mv "$O/calibration/rows.tmp" "$O/calibration/row.csv"
@@ -186,8 +184,8 @@ run)
 			mpf_run "$O/$n/dt$dt" "$scene" "$base;dt=$dt;perturb=1e-9;seed=1"
 			r=$(row dt "$scene" "$model" "$integ" "$R" 1 "$fit0" "$O/$n/dt$dt" "$O")
 			echo "$r" >> "$O/$n.rows.tmp"
-			cause=$(echo "$r" | awk -F, '{ print $13 }')
-			echo "methods: $n dt = $dt: $(echo "$r" | awk -F, '{ print $12 }') ($cause)" >&2
+			cause=$("$B/vv" calibrate last "$O/$n.rows.tmp" cause)
+			echo "methods: $n dt = $dt: $("$B/vv" calibrate last "$O/$n.rows.tmp" status) ($cause)" >&2
 			case $cause in nan|escape|solver|clustering) break ;; esac
 		done
 	else
