@@ -128,17 +128,6 @@ double jnum(struct json_object *o)
 	return NAN;
 }
 
-/* The first of several candidate keys that holds a number. */
-double jnum_any(struct json_object *o, const char *const *keys)
-{
-	for (; *keys; keys++) {
-		double v = jnum(jpath(o, *keys));
-		if (isfinite(v))
-			return v;
-	}
-	return NAN;
-}
-
 /* 1 true, 0 false, -1 missing or not a boolean */
 int jbool(struct json_object *o)
 {

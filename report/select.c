@@ -252,14 +252,10 @@ void write_select(struct ctx *c)
 		data_snap_free(&in);
 	}
 
-	/* Fig. 7: six snapshots from t = 0 to equilibrium (results.json's time, else the
-	   last snapshot). Fig. 8: the last one. */
-	static const char *const teq_keys[] = {"t_eq", "t_equilibrium", "equilibrium_t", "eq_t0", "t_eq0", NULL};
+	/* Fig. 7: six snapshots from t = 0 to equilibrium, the last snapshot (the run ends by
+	   its equilibrium rule). Fig. 8: the last one. */
 	snaps_list(c->dir_rise, &s);
-	double teq = jnum_any(bench(c, 2), teq_keys);
-	double tlast = s.n ? s.t[s.n - 1] : 0;
-	if (!isfinite(teq) || teq <= 0 || teq > tlast)
-		teq = tlast;
+	double teq = s.n ? s.t[s.n - 1] : 0;
 	m = s.n ? pick_times(&s, 0, teq, 6, idx) : 0;
 	fputs("fig7_snaps,", f);
 	for (int k = 0; k < m; k++)

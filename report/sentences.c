@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "values.h"
+#include "vv.h"
 
 /* Sentences about the figures, driven by the data. */
 void write_sentences(FILE *f, struct ctx *c)
@@ -80,11 +81,8 @@ void write_sentences(FILE *f, struct ctx *c)
 		const double *px = data_series_col(&s, "px"), *py = data_series_col(&s, "py"), *lz = data_series_col(&s, "lz");
 		int n = s.n;
 		if (t && et && n > 1) {
-			double rise = 0, lo = et[0];
-			for (int i = 1; i < n; i++) {
-				lo = fmin(lo, et[i]);
-				rise = fmax(rise, et[i] - lo);
-			}
+			/* the rise above the running minimum, as the energy checks measure it */
+			double rise = vv_max_rise(et, (size_t)n);
 			fputs("From $t = 0$ to ", f);
 			tex_num(f, t[n - 1], 3);
 			fputs("~s the total energy $E_\\mathrm{kin} + E_P + E_s + E_g + $ dissipated went from ", f);
@@ -97,11 +95,7 @@ void write_sentences(FILE *f, struct ctx *c)
 			tex_num(f, rise, 3);
 			fputs("~J/m)", f);
 			if (em) {
-				double erise = 0, elo = em[0];
-				for (int i = 1; i < n; i++) {
-					elo = fmin(elo, em[i]);
-					erise = fmax(erise, em[i] - elo);
-				}
+				double erise = vv_max_rise(em, (size_t)n);
 				fputs("; the mechanical energy rose by at most ", f);
 				tex_num(f, erise, 3);
 				fputs("~J/m above its running minimum", f);

@@ -48,7 +48,6 @@ void free_list(char **v, int n);
 struct json_object *jkey(struct json_object *o, const char *key);
 struct json_object *jpath(struct json_object *o, const char *path);
 double jnum(struct json_object *o);
-double jnum_any(struct json_object *o, const char *const *keys);
 int jbool(struct json_object *o);
 const char *jstr(struct json_object *o);
 int jnums(struct json_object *o, double *v, int cap);
