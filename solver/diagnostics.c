@@ -3,7 +3,10 @@
    docs/model.md step 5, and the pressure averages of the capillary-pressure benchmark. */
 #include <math.h>
 
+#include "diagnostics.h"
+#include "operators.h"
 #include "sim.h"
+#include "surface.h"
 
 /* Free-surface particles: fluid with rho_s < surface_threshold rho0. Interior: fluid
    particles with no free-surface particle closer than r_es (and not one themselves):

@@ -9,8 +9,11 @@
 #include <omp.h>
 #include <string.h>
 
+#include "integrator.h"
+#include "operators.h"
 #include "precond.h"
 #include "sim.h"
+#include "surface.h"
 
 static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_error *err)
 {

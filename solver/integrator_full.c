@@ -31,8 +31,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "integrator.h"
+#include "operators.h"
 #include "precond.h"
 #include "sim.h"
+#include "surface.h"
 
 struct full {
 	struct sim *s;

@@ -14,7 +14,10 @@
 #include "output.h"
 #include "precond.h"
 #include "equilibrium.h"
+#include "diagnostics.h"
+#include "integrator.h"
 #include "sim.h"
+#include "surface.h"
 #include "theory.h"
 
 #define MAX_SETS 64

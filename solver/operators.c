@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "operators.h"
 #include "sim.h"
 
 void ops_pairs(struct sim *s)

@@ -7,6 +7,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "diagnostics.h"
+#include "sim.h"
+
 int output_open(struct output_file *o, const char *path, struct mpf_error *err)
 {
 	o->f = NULL;

@@ -6,7 +6,10 @@
 
 #include <stdio.h>
 
-#include "sim.h"
+#include "status.h"
+
+struct diag;
+struct sim;
 
 /* A file written atomically: the text goes to a temporary file beside it
    (PATH.tmpPID, same folder, so that rename does not cross file systems) and is

@@ -7,8 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "integrator.h"
+#include "operators.h"
 #include "precond.h"
 #include "scene.h"
+#include "surface.h"
 
 static void pairs_free(struct pairs *op)
 {

@@ -1,11 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Registry of surface-tension models (house rule 4). The null model comes first.
-   Also the parts the central pair models share (sim.h): their force, energy, time-step
+   Also the parts the central pair models share (surface.h): their force, energy, time-step
    bound and flat-face lattice surface energy, all through the model's pair hook. */
 #include <math.h>
 #include <string.h>
 
 #include "sim.h"
+#include "surface.h"
 
 extern const struct surface_model surface_none, surface_manybody, surface_pairwise, surface_tm,
 	surface_csf;

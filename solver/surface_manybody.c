@@ -10,6 +10,7 @@
 #include <math.h>
 
 #include "sim.h"
+#include "surface.h"
 
 static int manybody_prepare(struct sim *s)
 {

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "sim.h"
+#include "surface.h"
 
 static int none_prepare(struct sim *s)
 {

@@ -14,6 +14,7 @@
 #include <math.h>
 
 #include "sim.h"
+#include "surface.h"
 
 static double pairwise_pair(const struct sim *s, double r, double *dTdr, double *U)
 {

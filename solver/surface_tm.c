@@ -11,6 +11,7 @@
 #include <math.h>
 
 #include "sim.h"
+#include "surface.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "sim.h"
+#include "surface.h"
 
 /* relative accuracy of the quadratures */
 #define THEORY_EPSREL 1e-10

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "sim.h"
+#include "surface.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -12,8 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "operators.h"
 #include "scene.h"
 #include "sim.h"
+#include "surface.h"
 
 /* iterations per block of the relaxation's energy test */
 #define THEORY_STALL_BLOCK 100

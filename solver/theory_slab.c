@@ -9,7 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "diagnostics.h"
+#include "operators.h"
 #include "sim.h"
+#include "surface.h"
 
 /* Verlet skin of the slabs' neighbour lists [l0]: the relaxation moves particles by a
    fraction of l0, and the list is rebuilt only when one has moved half the skin */

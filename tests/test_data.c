@@ -5,6 +5,7 @@
    in the writer's format gives the writer's text (solver/output.c: %.12g for
    series.csv and positions, %.10g for snapshot fields and velocities). */
 #include "data.h"
+#include "diagnostics.h"
 #include "output.h"
 #include "testutil.h"
 

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Lattice constants against hand values, and the bulk of the initial lattice. */
+#include "diagnostics.h"
 #include "testutil.h"
 
 /* Hand values for Table 1 (l0 = 0.01, r_e = 0.015, r_es = 0.032). Within r_e: 4

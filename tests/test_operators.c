@@ -4,6 +4,8 @@
    momentum balance of the internal forces, and the linear solvers. */
 #include <stdlib.h>
 
+#include "diagnostics.h"
+#include "operators.h"
 #include "testutil.h"
 
 /* A disk of R = 0.1 (316 sites): particles with r < R - r_es - l0 see a complete

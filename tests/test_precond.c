@@ -6,6 +6,8 @@
 #include <omp.h>
 
 #include "amg.h"
+#include "diagnostics.h"
+#include "operators.h"
 #include "testutil.h"
 
 #define TOL 1e-12   /* the case default (case_keys.c says why) */

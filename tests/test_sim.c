@@ -4,6 +4,8 @@
    residual; without surface tension the energy budget closes to O(dt); with surface
    tension the budget is measured and printed for each integrator, not asserted (the
    explicit strain term under the surface prestress is known to create energy). */
+#include "diagnostics.h"
+#include "integrator.h"
 #include "testutil.h"
 
 struct budget {

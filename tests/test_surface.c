@@ -5,6 +5,7 @@
    frozen flat-surface values that fix the surface threshold and the surface energy. */
 #include <stdlib.h>
 
+#include "operators.h"
 #include "testutil.h"
 
 /* A 10 x 6 block of fluid over a 4-layer wall, jittered by +-0.2 l0 so that the

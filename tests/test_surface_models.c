@@ -9,6 +9,7 @@
    models is in test_surface.c, their Hessian product in test_sim.c. */
 #include <float.h>
 
+#include "diagnostics.h"
 #include "testutil.h"
 
 #ifndef M_PI

@@ -6,6 +6,8 @@
    strength, and the virial stress as the energy's derivative under stretching. */
 #include <gsl/gsl_integration.h>
 
+#include "diagnostics.h"
+#include "operators.h"
 #include "testutil.h"
 #include "theory.h"
 

@@ -15,6 +15,7 @@
 #include "precond.h"
 #include "scene.h"
 #include "sim.h"
+#include "surface.h"
 
 /* Table 1 of the seed, as in reference/table1.ini (tests must not depend on the
    working directory, so the values are repeated here; test_case checks the file). */

@@ -10,7 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "diagnostics.h"
+#include "operators.h"
 #include "sim.h"
+#include "surface.h"
 #include "vv.h"
 
 /* Round-off: the lattice sums hold to a few ulps of their terms, 1e-12 is far above
