@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "latex.h"
 #include "values.h"
 
 /* " (+12 % from the paper: matches within 10 %)" style verdict of one of results.json's

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "latex.h"
 #include "values.h"
 
 /* Sentences about the figures, driven by the data. */

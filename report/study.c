@@ -15,6 +15,7 @@
 
 #include <json-c/json.h>
 
+#include "latex.h"
 #include "study.h"
 
 static const char *const KNOWN[] = {"manybody", "pairwise", "tm", "csf"};

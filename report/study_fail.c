@@ -8,6 +8,7 @@
 
 #include <json-c/json.h>
 
+#include "latex.h"
 #include "study.h"
 
 /* ------------------------------------------------------------------ 2. momentum */

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "latex.h"
 #include "values.h"
 
 /* One row of page one's sigma table: sigma +- its standard error, the spread and the

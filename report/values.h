@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* report-values (the files of report/): the numbers of the report and the data of its figures.
    values.c is the command; the work is split by what it does: selecting runs and data
-   (select.c), writing figure data (figdata.c), writing LaTeX values and tables (tex.c,
-   tables.c), composing sentences (sentences.c), on common pieces (common.c). The files
-   are read through libdata (data/data.h). */
+   (select.c), writing figure data (figdata.c), writing values.tex (tex.c) and its tables
+   (tables.c), composing sentences (sentences.c), on common pieces (common.c) and LaTeX's
+   text, numbers and macros (latex.c, latex.h). The files are read through libdata
+   (data/data.h). */
 #ifndef REPORT_VALUES_H
 #define REPORT_VALUES_H
 
@@ -73,20 +74,8 @@ int in_band(const struct ctx *c, int b);
 /* name is a word of the blank-separated list (NULL list: every name is) */
 int listed(const char *list, const char *name);
 
-/* --- LaTeX text, numbers, macros and values.tex (tex.c) --- */
-void tex_text(FILE *f, const char *s);
-void tex_in_math(FILE *f, const char *fmt, double v);
-void tex_num(FILE *f, double v, int digits);
-void tex_pm(FILE *f, double v, double e, int digits);
-void tex_value(FILE *f, const char *s);
-void tex_json(FILE *f, struct json_object *o);
-void macro_begin(FILE *f, const char *name);
-void macro_end(FILE *f);
-void macro_text(FILE *f, const char *name, const char *s);
-void macro_num(FILE *f, const char *name, double v, int digits);
+/* --- values.tex: page one's values, then every section's writer (tex.c) --- */
 void write_values(struct ctx *c);
-/* "pass", "fail" or "unknown" (1, 0, -1), the states report.tex's \Verdict tests */
-const char *state(int b);
 
 /* --- selecting runs and data (select.c) --- */
 void pick_run(const char *out, const char *cas, int want_largest, char *dir, size_t cap);
