@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* report-values, the study's two sections (study.c and study_fail.c: "Where methods
-   fail"; study_speed.c: "Speed against accuracy"): the typesetting of OUT/study/analysis.json, which `vv study`
-   computes (verify/vv_study.c), and of the methods.csv rows it names, read by the
-   harness's own loader. Nothing here computes a number. */
+   fail"; study_speed.c: "Speed against accuracy"; study_util.c: what they share): the
+   typesetting of OUT/study/analysis.json, which `vv study` computes (verify/vv_study.c),
+   and of the methods.csv rows it names, read by the harness's own loader. Nothing here
+   computes a number. */
 #ifndef REPORT_STUDY_H
 #define REPORT_STUDY_H
 
