@@ -146,6 +146,12 @@ int vv_progress_main(int argc, char **argv);
 int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err);
 /* mkdir -p; 0 or -1 with errno */
 int vv_mkdirs(const char *path);
+/* whether dir/name is a regular file */
+int vv_has_file(const char *dir, const char *name);
+/* dir/case.txt, the run's own case */
+int vv_case_read(const char *dir, struct data_case *dc, struct mpf_error *err);
+/* a drop's radius sqrt(N l0^2 / pi): N fluid particles from dir/run.json, l0 from its case */
+int vv_drop_radius(const char *dir, double *R, struct mpf_error *err);
 
 /* --- results --- */
 /* Named values of a benchmark, kept in insertion order for results.json. */

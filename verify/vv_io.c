@@ -1,12 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The judge's reading of run.json; the small containers of
-   benchmark values and checks. The files are parsed by data/ (data.h). */
+/* The judge's reading of run.json; a run folder's files (a file's presence, the case,
+   a drop's radius); the small containers of benchmark values and checks. The files are
+   parsed by data/ (data.h). */
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "output.h"
@@ -40,6 +42,34 @@ int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err)
 	r->ok = !st && strcmp(d.status, "ok") == 0 &&
 		(fabs(r->t - t_end) < 1e-6 * t_end || (r->settled_end && r->t < t_end));
 	return st;
+}
+
+int vv_has_file(const char *dir, const char *name)
+{
+	char path[1200];
+	struct stat sb;
+	snprintf(path, sizeof path, "%s/%s", dir, name);
+	return stat(path, &sb) == 0 && S_ISREG(sb.st_mode);
+}
+
+int vv_case_read(const char *dir, struct data_case *dc, struct mpf_error *err)
+{
+	char path[1200];
+	snprintf(path, sizeof path, "%s/case.txt", dir);
+	return data_case_read(path, dc, err);
+}
+
+int vv_drop_radius(const char *dir, double *R, struct mpf_error *err)
+{
+	char path[1200];
+	struct data_run run;
+	struct data_case dc;
+	snprintf(path, sizeof path, "%s/run.json", dir);
+	int st = data_run_read(path, &run, err);
+	if (st || (st = vv_case_read(dir, &dc, err)))
+		return st;
+	*R = sqrt(run.fluid * (dc.c.l0 * dc.c.l0) / M_PI);
+	return MPF_OK;
 }
 
 /* --- benchmark values and checks --- */

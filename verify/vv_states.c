@@ -22,18 +22,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "output.h"
 #include "vv.h"
-
-static int is_file(const char *dir, const char *name)
-{
-	char path[1200];
-	struct stat sb;
-	snprintf(path, sizeof path, "%s/%s", dir, name);
-	return stat(path, &sb) == 0 && S_ISREG(sb.st_mode);
-}
 
 /* The run folders DIR/PATTERN (in the glob's order) that hold every one of the files
    named (NULL-ended): g keeps the names, *dirs (malloc'd) points at those kept. */
@@ -57,7 +48,7 @@ static int run_dirs(const char *dir, const char *pattern, const char *const *nee
 	for (size_t i = 0; i < g->gl_pathc; i++) {
 		int all = 1;
 		for (int j = 0; need[j] && all; j++)
-			all = is_file(g->gl_pathv[i], need[j]);
+			all = vv_has_file(g->gl_pathv[i], need[j]);
 		if (all)
 			(*dirs)[(*n)++] = g->gl_pathv[i];
 	}
@@ -68,13 +59,6 @@ static const char *base(const char *path)
 {
 	const char *s = strrchr(path, '/');
 	return s ? s + 1 : path;
-}
-
-static int read_case(const char *dir, struct data_case *dc, struct mpf_error *err)
-{
-	char path[1200];
-	snprintf(path, sizeof path, "%s/case.txt", dir);
-	return data_case_read(path, dc, err);
 }
 
 /* a number as the tables write it (%.6g), "nan" where there is none */
@@ -135,7 +119,7 @@ static int faces(const char *dir, int *top, int *bottom, struct mpf_error *err)
 static int film_row(const char *dir, FILE *f, struct mpf_error *err)
 {
 	struct data_case dc;
-	int st = read_case(dir, &dc, err);
+	int st = vv_case_read(dir, &dc, err);
 	if (st)
 		return st;
 	double Lx = dc.c.periodic_x[1] - dc.c.periodic_x[0];
@@ -168,14 +152,11 @@ static int film_row(const char *dir, FILE *f, struct mpf_error *err)
 
 static int drop_row(const char *dir, FILE *f, struct mpf_error *err)
 {
-	char path[1200];
-	struct data_run run;
-	struct data_case dc;
-	snprintf(path, sizeof path, "%s/run.json", dir);
-	int st = data_run_read(path, &run, err);
-	if (st || (st = read_case(dir, &dc, err)))
+	double R;
+	int st = vv_drop_radius(dir, &R, err);
+	if (st)
 		return st;
-	double l0 = dc.c.l0, R = sqrt(run.fluid * (l0 * l0) / M_PI), L = 2 * M_PI * R;
+	double L = 2 * M_PI * R;
 	struct data_series s;
 	const char *names[] = { "t", "n_surf", "pm_int", "es", "ep" };
 	const double *col[5];
