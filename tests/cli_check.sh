@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Command-line checks of build/mpf (and of build/vv calibrate, near the end): bad case files give a clear message and a
+# Command-line checks of build/mpf (and of build/vv calibrate, settling and protocol, near the end): bad case files give a clear message and a
 # non-zero status (never a crash), --help works, and the same case run with 1 and
 # 2 threads gives byte-identical series.csv (house rule 12).
 B=${1:-build}
@@ -84,6 +84,14 @@ printf 'model,strength_lattice,sigma_trial,sigma_trial_err,strength,sigma,sigma_
   && ok "vv calibrate last: the last row's cells by name" || no "vv calibrate last"
 "$B/vv" calibrate cell "$T/cal.csv" strength tm > /dev/null 2> "$T/msg"; st=$?
 [ "$st" -eq 1 ] && grep -q "no row of model 'tm'" "$T/msg" && ok "vv calibrate cell: a missing model is said" || no "vv calibrate cell tm: $st"
+
+# vv settling and vv protocol (verify/study/settling.sh, protocol.sh): their arguments
+"$B/vv" protocol "$T" "$T/none" > /dev/null 2> "$T/msg"; st=$?
+[ "$st" -eq 2 ] && grep -q "vv protocol OUT LONG DIR" "$T/msg" && ok "vv protocol: too few arguments" || no "vv protocol: $st"
+"$B/vv" protocol "$T" "$T/none" "$T/none" > /dev/null 2> "$T/msg"; st=$?
+[ "$st" -eq 2 ] && grep -q "none/series.csv" "$T/msg" && ok "vv protocol: a missing run is named" || no "vv protocol none: $st"
+"$B/vv" settling "$T" "$T/none" > /dev/null && [ "$(cat "$T/settling.csv")" = "window_end,measure,sigma,intercept,R,P_in_R..." ] \
+  && ok "vv settling: a folder without series.csv is left out" || no "vv settling none"
 
 # determinism across thread counts
 printf '%s\nfluid_disk = 0 0 0.1\nstrain_rate = 1\nt_end = 0.05\noutput_every = 0.005\njitter = 0.05\n' "$TABLE" > "$T/det.ini"

@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The study's analyses on small synthetic run folders whose answers are known: the
    film and drop states (vv states, verify/vv_states.c), a variant's row of the
-   reproduction study and the adoption rule (vv variant, vv adopt, verify/vv_adopt.c).
-   The folders' lengths differ from the protocol's (a film of width 0.2, a drop with
-   l0 = 0.02), so an analysis that fixed L_x = 0.4 or l0^2 = 1e-4 fails here. */
+   reproduction study and the adoption rule (vv variant, vv adopt, verify/vv_adopt.c),
+   sigma against the averaging window and the settling protocol against a long run
+   (vv settling, vv protocol, verify/vv_settling.c). The folders' lengths differ from
+   the protocol's (a film of width 0.2, drops with l0 = 0.02), so an analysis that fixed
+   L_x = 0.4 or l0^2 = 1e-4 fails here. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -311,6 +313,178 @@ static void test_adopt(void **state)
 	assert_non_null(strstr(err.msg, "film_stress"));
 }
 
+/* vv settling (longname NULL) or vv protocol (the long run tmp/sub/longname) on the run
+   folders tmp/sub/names, into tmp/sub; what it prints in *text (malloc'd) */
+static int settling_study(const char *sub, const char *longname, const char *const *names, int n, char **text,
+			  struct mpf_error *err)
+{
+	char out[512], lng[512], d[8][512];
+	const char *dirs[8];
+	assert_true(n <= 8);
+	for (int i = 0; i < n; i++) {
+		snprintf(d[i], sizeof d[i], "%s/%s/%s", tmp_dir(), sub, names[i]);
+		dirs[i] = d[i];
+	}
+	snprintf(out, sizeof out, "%s/%s", tmp_dir(), sub);
+	snprintf(lng, sizeof lng, "%s/%s/%s", tmp_dir(), sub, longname ? longname : "");
+	size_t len = 0;
+	*text = NULL;
+	FILE *f = open_memstream(text, &len);
+	assert_non_null(f);
+	int st = longname ? vv_protocol(out, lng, dirs, n, f, err) : vv_settling(out, dirs, n, f, err);
+	fclose(f);
+	return st;
+}
+
+/* a drop's case with l0 = 0.02 */
+#define DROP_L0_002 \
+	"dt = 0.001\nl0 = 0.02\nmass = 0.0004\nmu = 1e-10\nre = 0.03\nres = 0.064\na = 0.01\n" \
+	"table1_kappa = 100\ntable1_lambda = 10000\nfluid_disk = 0 0 0.2\nt_end = 8\n"
+
+/* the settling fixture's pressures at time t: in the window ending at t1 (2, 4, 6, 8) on
+   the line sigma / R + c, sigma = 0.07 + 0.005 t1, c = 0.1 (Eq. (6)) and half the slope,
+   c = -0.1 (virial), with R the group's radius to three decimals; between the windows 99 */
+static double settling_p(double t, double Rg, double off, int virial)
+{
+	for (int t1 = 2; t1 <= 8; t1 += 2)
+		if (t >= t1 - 1 - 1e-9 && t <= t1 + 1e-9) {
+			double sig = 0.07 + 0.005 * t1;
+			return virial ? 0.5 * sig / Rg - 0.1 + off : sig / Rg + 0.1 + off;
+		}
+	return 99;
+}
+
+static void settling_run(const char *dir, long N, double Rg, double off)
+{
+	run_json(dir, "ok", 1.0, N);
+	write_file(dir, "case.txt", DROP_L0_002);
+	char *text = malloc(1 << 16);
+	assert_non_null(text);
+	size_t at = (size_t)snprintf(text, 1 << 16, "t,p_int,pm_int\n");
+	for (int q = 0; q <= 800; q++)
+		at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,%.12g,%.12g\n", 0.01 * q,
+				       settling_p(0.01 * q, Rg, off, 0), settling_p(0.01 * q, Rg, off, 1));
+	write_file(dir, "series.csv", text);
+	free(text);
+}
+
+/* vv settling: R from each run's N and its case's l0 = 0.02 (a fixed l0^2 = 1e-4 halves
+   it), the realisations of a radius averaged, the line through the radii per window and
+   pressure, a folder without series.csv left out */
+static void test_settling(void **state)
+{
+	(void)state;
+	const long N[2] = { 300, 700 };
+	double Rg[2];
+	char key[2][16];
+	for (int r = 0; r < 2; r++) {
+		snprintf(key[r], sizeof key[r], "%.3f", sqrt(N[r] * 0.02 * 0.02 / M_PI));
+		Rg[r] = strtod(key[r], NULL);
+	}
+	assert_string_equal(key[0], "0.195");
+	settling_run("se/R0.2_s1", N[0], Rg[0], 0.01);
+	settling_run("se/R0.2_s2", N[0], Rg[0], -0.01);
+	settling_run("se/R0.3_s1", N[1], Rg[1], 0.0);
+	run_json("se/R0.3_s2", "ok", 1.0, 5);   /* no series.csv: left out */
+	const char *names[4] = { "R0.2_s1", "R0.2_s2", "R0.3_s1", "R0.3_s2" };
+	struct mpf_error err = { 0 };
+	char *echo;
+	assert_int_equal(settling_study("se", NULL, names, 4, &echo, &err), MPF_OK);
+	assert_string_equal(echo, slurp(path_in("se", "settling.csv")));
+	free(echo);
+	struct data_text t;
+	assert_int_equal(data_text_read(path_in("se", "settling.csv"), &t, &err), MPF_OK);
+	assert_int_equal(t.n, 8);
+	for (size_t r = 0; r < t.n; r++) {
+		int t1 = 2 + 2 * (int)(r / 2), virial = (int)(r % 2);
+		double sig = (virial ? 0.5 : 1) * (0.07 + 0.005 * t1), c = virial ? -0.1 : 0.1;
+		assert_true(data_text_num(&t, r, 0) == t1);
+		assert_string_equal(data_text_get(&t, r, 1), virial ? "virial" : "Eq6");
+		assert_true(fabs(data_text_num(&t, r, 2) - sig) < 2e-4);
+		assert_true(fabs(data_text_num(&t, r, 3) - c) < 2e-4);
+		/* the cells R:P_in_R, the first under "R", the rest under "P_in_R..." */
+		char want[128], got[128];
+		snprintf(want, sizeof want, "%s:%.4f,%s:%.4f", key[0], sig + c * Rg[0], key[1], sig + c * Rg[1]);
+		snprintf(got, sizeof got, "%s,%s", data_text_get(&t, r, 4), data_text_get(&t, r, 5));
+		assert_string_equal(got, want);
+	}
+	data_text_free(&t);
+}
+
+/* pm_int of a protocol fixture: rows to t_end - 1 - 0.01, then 100 samples in the last
+   1.0 (t_end - 0.99 ... t_end), y(i) for the i-th of them */
+static void protocol_run(const char *dir, double t_end, double (*y)(int, double), double a)
+{
+	write_file(dir, "run.json", "{}\n");
+	char *text = malloc(1 << 16);
+	assert_non_null(text);
+	size_t at = (size_t)snprintf(text, 1 << 16, "t,pm_int\n");
+	int q0 = (int)lround((t_end - 1) * 100);
+	for (int q = 0; q < q0; q++)
+		at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,9\n", 0.01 * q);
+	for (int i = 0; i < 100; i++)
+		at += (size_t)snprintf(text + at, (1 << 16) - at, "%.12g,%.12g\n", 0.01 * (q0 + 1 + i), y(i, a));
+	write_file(dir, "series.csv", text);
+	free(text);
+}
+
+/* the long run: 0.6 +- 0.003 alternating in blocks of 10 samples (se 0.003 / 3) */
+static double long_y(int i, double a)
+{
+	return a + ((i / 10) % 2 ? -0.003 : 0.003);
+}
+
+/* a protocol run: a + 0.01 per unit time about the middle of its 100 samples */
+static double trend_y(int i, double a)
+{
+	return a + 0.01 * 0.01 * (i - 49.5);
+}
+
+/* vv protocol: the mean, the se of 10 blocks and the drift over the last 1.0 of each run,
+   the long run named by its end (here t = 6), the summary from the table as written */
+static void test_protocol(void **state)
+{
+	(void)state;
+	protocol_run("pr/long", 6, long_y, 0.6);
+	const double a[3] = { 0.5, 0.52, 0.54 };
+	const char *names[3] = { "R0.2_s1", "R0.2_s2", "R0.2_s3" };
+	for (int k = 0; k < 3; k++) {
+		char sub[64];
+		snprintf(sub, sizeof sub, "pr/%s", names[k]);
+		protocol_run(sub, 2.5, trend_y, a[k]);
+	}
+	struct mpf_error err = { 0 };
+	char *sum;
+	assert_int_equal(settling_study("pr", "long", names, 3, &sum, &err), MPF_OK);
+	struct data_text t;
+	assert_int_equal(data_text_read(path_in("pr", "protocol.csv"), &t, &err), MPF_OK);
+	assert_int_equal(t.n, 4);
+	assert_string_equal(data_text_get(&t, 0, 0), "long_t6");
+	assert_string_equal(data_text_get(&t, 2, 0), "protocol_R0.2_s2");
+	assert_true(fabs(data_text_num(&t, 0, 1) - 0.6) < 1e-9);
+	assert_true(fabs(data_text_num(&t, 0, 2) - 0.001) < 1e-9);
+	/* a trend g: block means g 0.1 (b - 4.5), se = g sqrt(0.825 / 90), drift g 0.99 */
+	const double g = 0.01;
+	for (size_t r = 1; r < 4; r++) {
+		assert_true(fabs(data_text_num(&t, r, 1) - a[r - 1]) < 1e-6);
+		assert_true(fabs(data_text_num(&t, r, 2) - g * sqrt(0.825 / 90)) < 1e-6);
+		assert_true(fabs(data_text_num(&t, r, 3) - g * 0.99) < 1e-6);
+	}
+	data_text_free(&t);
+	char want[512];
+	double sd = 0.02;
+	snprintf(want, sizeof want, "protocol (3 runs): p_mech 0.5200, sd %.4f; long run without it (t = 6): 0.6000 +- "
+		 "0.0010; difference 0.0800 = %.1f combined sd\n", sd, 0.08 / sqrt(sd * sd * (1 + 1.0 / 3) + 1e-6));
+	assert_string_equal(sum, want);
+	assert_string_equal(slurp(path_in("pr", "protocol.txt")), want);
+	free(sum);
+	/* a run with fewer than 10 samples in its last 1.0 is an error that names it */
+	write_file("pr/R0.2_s3", "series.csv", "t,pm_int\n0,1\n0.5,1\n1,1\n");
+	assert_int_not_equal(settling_study("pr", "long", names, 3, &sum, &err), MPF_OK);
+	free(sum);
+	assert_non_null(strstr(err.msg, "R0.2_s3/series.csv"));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -318,6 +492,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_drop_states, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_variant_row, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_adopt, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_settling, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_protocol, tmp_setup, tmp_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

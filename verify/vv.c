@@ -33,6 +33,7 @@ static void usage(FILE *f)
 		"                cell FILE COLUMN [MODEL] | last ROWS COLUMN\n"
 		"       vv states film|drop DIR | vv variant DIR NAME SETTINGS | vv variant --header\n"
 		"       vv adopt STUDY.csv OUT.csv\n"
+		"       vv settling OUT DIR... | vv protocol OUT LONG DIR...\n"
 		"       vv progress start COSTS STATE [GOAL...] | vv progress done COSTS STATE RUN\n"
 		"       vv cost [RUNS] | vv field FILE KEY\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
@@ -96,6 +97,14 @@ static void usage(FILE *f)
 		"       1%% of E_mech(0) in both runs, no_clustering: dmin >= 0.5 l0 in both, candidate) and the\n"
 		"       drop's virial against the film's stress in percent, into OUT.csv (verify/vv_adopt.c);\n"
 		"       report-values --reproduction OUT.csv typesets it.\n"
+		"settling  sigma of the capillary pressure against the averaging window (make study-settling):\n"
+		"       per window [t1 - 1, t1], t1 = 2, 4, 6, 8, and pressure (Eq. (6), virial) the runs DIR\n"
+		"       (R from N and the case's l0) averaged per radius and the line P_in = sigma / R + c,\n"
+		"       into OUT/settling.csv and to stdout (verify/vv_settling.c).\n"
+		"protocol  the long run LONG without the settling protocol against the protocol's runs DIR\n"
+		"       (make study-protocol): per run P_mech over the last 1.0, its se of 10 blocks and its\n"
+		"       drift into OUT/protocol.csv; the difference in combined sd into OUT/protocol.txt and\n"
+		"       to stdout.\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
@@ -286,6 +295,8 @@ int main(int argc, char **argv)
 		return vv_variant_main(argc, argv);
 	if (!strcmp(argv[1], "adopt"))
 		return vv_adopt_main(argc, argv);
+	if (!strcmp(argv[1], "settling") || !strcmp(argv[1], "protocol"))
+		return vv_settling_main(argc, argv);
 	if (!strcmp(argv[1], "methods")) {
 		int starts = 6;
 		const char *dir = NULL;
@@ -327,7 +338,7 @@ int main(int argc, char **argv)
 		return vv_field_main(argc, argv);
 	int plan = !strcmp(argv[1], "plan");
 	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods, study, calibrate, states, variant, adopt, progress, cost or field)\n", argv[1]);
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods, study, calibrate, states, variant, adopt, settling, protocol, progress, cost or field)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";

@@ -455,6 +455,18 @@ int vv_states(const char *dir, int film, FILE *summary, size_t *nruns, struct mp
 /* the command vv states (arguments from argv[2]): messages, exit status */
 int vv_states_main(int argc, char **argv);
 
+/* --- the settling protocol's studies (vv_settling.c) --- */
+/* OUT/settling.csv (also to echo) from the capillary-pressure runs dirs: sigma by the
+   line P_in = sigma / R + c per averaging window and pressure (folders without series.csv
+   left out). */
+int vv_settling(const char *out, const char *const *dirs, int ndirs, FILE *echo, struct mpf_error *err);
+/* OUT/protocol.csv, the long run longdir and the protocol runs dirs over the last 1.0 of
+   each, and the comparison into OUT/protocol.txt and to summary. */
+int vv_protocol(const char *out, const char *longdir, const char *const *dirs, int ndirs, FILE *summary,
+		struct mpf_error *err);
+/* the commands vv settling and vv protocol (argv[1] names which): messages, exit status */
+int vv_settling_main(int argc, char **argv);
+
 /* --- are the errors of record right? (vv_coverage.c) --- */
 #define VV_COVERAGE_MAX 16
 /* sum_g (x_g - mean)^2 / mean(e_g^2) over g sets; dof = g - 1 (NaN for g < 2); mean,
