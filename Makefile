@@ -228,7 +228,7 @@ $(O)/study/amplitude/amplitude.csv: verify/study/amplitude.sh verify/droplet_osc
 	@RUN="$(RUN)" sh verify/study/amplitude.sh $(B) $(O)/study/amplitude
 # does the settling protocol change the equilibrium? (one long R = 0.2 run)
 .PHONY: study-protocol
-study-protocol: $(B)/mpf
+study-protocol: $(B)/mpf $(B)/vv
 	@RUN='$(RUN)' sh verify/study/protocol.sh $(B) $(O)/runs $(O)/study/protocol
 # the film's states (docs/findings.md): verify/film.ini to t = 10, seeds 1 to 8,
 # with the settling protocol and without it; one target per run (make -j2), about 150 s each
@@ -254,8 +254,8 @@ $(O)/study/drop_states/R0.3_s%/run.json: verify/capillary_pressure.ini reference
 study-drop-states: $(DROP_STATES) $(B)/vv
 	@sh verify/study/drop_states.sh $(B) $(O)/study/drop_states
 # hypothesis 5: sigma against the averaging window, from the full verify's drops
-study-settling: $(B)/mpf
-	@sh verify/study/settling.sh $(O)/runs $(O)/study/settling
+study-settling: $(B)/vv
+	@sh verify/study/settling.sh $(B) $(O)/runs $(O)/study/settling
 # The methods study (comparison models, stability, resolution, cost):
 # verify/study/methods/methods.plan lists the runs; `methods.sh mk` makes them targets
 # in $(B)/methods.mk; out/study/methods.csv collects one row per run.
