@@ -146,6 +146,12 @@ int vv_progress_main(int argc, char **argv);
 int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err);
 /* mkdir -p; 0 or -1 with errno */
 int vv_mkdirs(const char *path);
+/* whether dir/name is a regular file */
+int vv_has_file(const char *dir, const char *name);
+/* dir/case.txt, the run's own case */
+int vv_case_read(const char *dir, struct data_case *dc, struct mpf_error *err);
+/* a drop's radius sqrt(N l0^2 / pi): N fluid particles from dir/run.json, l0 from its case */
+int vv_drop_radius(const char *dir, double *R, struct mpf_error *err);
 
 /* --- results --- */
 /* Named values of a benchmark, kept in insertion order for results.json. */
@@ -448,6 +454,18 @@ int vv_adopt_main(int argc, char **argv);
 int vv_states(const char *dir, int film, FILE *summary, size_t *nruns, struct mpf_error *err);
 /* the command vv states (arguments from argv[2]): messages, exit status */
 int vv_states_main(int argc, char **argv);
+
+/* --- the settling protocol's studies (vv_settling.c) --- */
+/* OUT/settling.csv (also to echo) from the capillary-pressure runs dirs: sigma by the
+   line P_in = sigma / R + c per averaging window and pressure (folders without series.csv
+   left out). */
+int vv_settling(const char *out, const char *const *dirs, int ndirs, FILE *echo, struct mpf_error *err);
+/* OUT/protocol.csv, the long run longdir and the protocol runs dirs over the last 1.0 of
+   each, and the comparison into OUT/protocol.txt and to summary. */
+int vv_protocol(const char *out, const char *longdir, const char *const *dirs, int ndirs, FILE *summary,
+		struct mpf_error *err);
+/* the commands vv settling and vv protocol (argv[1] names which): messages, exit status */
+int vv_settling_main(int argc, char **argv);
 
 /* --- are the errors of record right? (vv_coverage.c) --- */
 #define VV_COVERAGE_MAX 16
