@@ -10,9 +10,11 @@
    the seed's section 3.2 "after extracting the particles near the surface". */
 void sim_flags(struct sim *s)
 {
-	struct particles *P = &s->P;
-	const struct nlist *nl = &s->nl;
-	double thr = s->c.surface_threshold * s->k.rho0, res = s->k.res;
+	sim_flags_of(&s->P, &s->nl, s->c.surface_threshold * s->k.rho0, s->k.res);
+}
+
+void sim_flags_of(struct particles *P, const struct nlist *nl, double thr, double res)
+{
 	for (size_t i = 0; i < P->n; i++)
 		P->surface[i] = i < P->nf && P->rhos[i] < thr;
 	for (size_t i = 0; i < P->n; i++) {
@@ -86,7 +88,7 @@ void sim_diagnose(struct sim *s, struct diag *d)
 	d->t = s->t;
 	d->ep = ops_strain_energy(s);
 	d->dissipated = s->dissipated;
-	double ek = 0, eg = 0, px = 0, py = 0, lz = 0, xc = 0, yc = 0, vmax = 0;
+	double ek = 0, eg = 0, px = 0, py = 0, lz = 0, vmax = 0;
 	for (size_t i = 0; i < nf; i++) {
 		double u = P->u[i], v = P->v[i];
 		ek += u * u + v * v;
@@ -94,8 +96,6 @@ void sim_diagnose(struct sim *s, struct diag *d)
 		px += u;
 		py += v;
 		lz += P->x[i] * v - P->y[i] * u;
-		xc += P->x[i];
-		yc += P->y[i];
 		vmax = fmax(vmax, sqrt(u * u + v * v));
 	}
 	d->ekin = 0.5 * m * ek;
@@ -103,20 +103,18 @@ void sim_diagnose(struct sim *s, struct diag *d)
 	d->px = m * px;
 	d->py = m * py;
 	d->lz = m * lz;
-	d->xc = xc / nf;
-	d->yc = yc / nf;
 	d->vmax = vmax;
-	double sxx = 0, syy = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+	struct sim_shape sh;
+	sim_shape_of(P->x, P->y, nf, &sh);
+	d->xc = sh.xc;
+	d->yc = sh.yc;
+	d->rx = sh.rx;
+	d->ry = sh.ry;
+	d->rx_edge = sh.rx_edge;
+	d->ry_edge = sh.ry_edge;
 	double pint = 0, play = 0, pall = 0, dmin = INFINITY;
 	long nint = 0, nlay = 0, nsurf = 0;
 	for (size_t i = 0; i < nf; i++) {
-		double dx = P->x[i] - d->xc;
-		sxx += dx * dx;
-		syy += (P->y[i] - d->yc) * (P->y[i] - d->yc);
-		xmin = fmin(xmin, P->x[i]);
-		xmax = fmax(xmax, P->x[i]);
-		ymin = fmin(ymin, P->y[i]);
-		ymax = fmax(ymax, P->y[i]);
 		pall += P->p[i];
 		if (P->interior[i]) {
 			pint += P->p[i];
@@ -129,10 +127,6 @@ void sim_diagnose(struct sim *s, struct diag *d)
 		for (size_t e = s->nl.start[i]; e < s->nl.start[i + 1]; e++)
 			dmin = fmin(dmin, s->nl.r[e]);
 	}
-	d->rx = 2.0 * sqrt(sxx / nf);
-	d->ry = 2.0 * sqrt(syy / nf);
-	d->rx_edge = 0.5 * (xmax - xmin);
-	d->ry_edge = 0.5 * (ymax - ymin);
 	d->p_int = nint ? pint / nint : NAN;
 	double pmi = 0;
 	for (size_t i = 0; i < nf; i++)
@@ -154,6 +148,31 @@ void sim_diagnose(struct sim *s, struct diag *d)
 	d->pixx = m * kxx + vir[0];
 	d->piyy = m * kyy + vir[1];
 	d->pixy = m * kxy + vir[2];
+}
+
+void sim_shape_of(const double *x, const double *y, size_t n, struct sim_shape *sh)
+{
+	double xc = 0, yc = 0;
+	for (size_t i = 0; i < n; i++) {
+		xc += x[i];
+		yc += y[i];
+	}
+	sh->xc = xc / n;
+	sh->yc = yc / n;
+	double sxx = 0, syy = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+	for (size_t i = 0; i < n; i++) {
+		double dx = x[i] - sh->xc;
+		sxx += dx * dx;
+		syy += (y[i] - sh->yc) * (y[i] - sh->yc);
+		xmin = fmin(xmin, x[i]);
+		xmax = fmax(xmax, x[i]);
+		ymin = fmin(ymin, y[i]);
+		ymax = fmax(ymax, y[i]);
+	}
+	sh->rx = 2.0 * sqrt(sxx / n);
+	sh->ry = 2.0 * sqrt(syy / n);
+	sh->rx_edge = 0.5 * (xmax - xmin);
+	sh->ry_edge = 0.5 * (ymax - ymin);
 }
 
 double sim_level_difference(const struct sim *s, const double col[4], double y0)

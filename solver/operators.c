@@ -70,15 +70,18 @@ void ops_density(struct sim *s)
 
 void ops_surface_density(struct sim *s)
 {
-	const struct nlist *nl = &s->nl;
-	struct particles *P = &s->P;
-	double res = s->k.res, self = s->k.ns0_self ? 1.0 : 0.0, scale = s->k.rho0 / s->k.Ns0;
+	ops_surface_density_of(&s->nl, &s->k, s->P.n, s->P.rhos);
+}
+
+void ops_surface_density_of(const struct nlist *nl, const struct kernel *k, size_t n, double *rhos)
+{
+	double res = k->res, self = k->ns0_self ? 1.0 : 0.0, scale = k->rho0 / k->Ns0;
 #pragma omp parallel for schedule(static)
-	for (size_t i = 0; i < P->n; i++) {
+	for (size_t i = 0; i < n; i++) {
 		double w = self;
 		for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++)
 			w += kernel_ws(nl->r[e], res);
-		P->rhos[i] = scale * w;
+		rhos[i] = scale * w;
 	}
 }
 

@@ -155,6 +155,9 @@ void ops_pairs(struct sim *s);
 void ops_density(struct sim *s);
 /* rho_s,i = rho0 (self + sum_j Ws(r_ij)) / Ns0 over fluid and wall, Eq. (8) */
 void ops_surface_density(struct sim *s);
+/* The same for the n particles of a neighbour list with the kernel k, into rhos: also
+   the judge's, on another code's particles (verify/vv_peer.c) */
+void ops_surface_density_of(const struct nlist *nl, const struct kernel *k, size_t n, double *rhos);
 /* div_k = (1/Cn) sum_j (u_j - u_k) . e_kj (-W'_kj), for all k (fluid and wall) */
 void ops_divergence(const struct sim *s, const double *u, const double *v, double *div);
 /* F_i += V sum_j (f_i + f_j) c_ij on fluid i: the force of a pressure field f */
@@ -186,6 +189,17 @@ struct diag {
 	double pixx, piyy, pixy;
 };
 void sim_flags(struct sim *s);   /* surface / interior flags */
+/* The flags of P from its rho_s: surface on fluid with rho_s < thr, interior on fluid
+   with no surface particle closer than res (nl: pairs r < res at least); sim_flags,
+   and the judge on another code's particles (verify/vv_peer.c) */
+void sim_flags_of(struct particles *P, const struct nlist *nl, double thr, double res);
+/* The shape of n particles at (x, y): the centroid, the x and y radii 2 sqrt<(x - xc)^2>
+   (R for a uniform disk) and the half extents; sim_diagnose's, and the judge's on
+   another code's drop (verify/vv_peer.c) */
+struct sim_shape {
+	double xc, yc, rx, ry, rx_edge, ry_edge;
+};
+void sim_shape_of(const double *x, const double *y, size_t n, struct sim_shape *sh);
 /* The per-particle output fields at the current state: the flags, e_s and p_mech;
    returns the surface energy and fills the pair virial v (xx, yy, xy). */
 double sim_fields(struct sim *s, double v[3]);
