@@ -27,6 +27,7 @@ static void usage(FILE *f)
 		"                [--uref U] [--esigma S] | vv row --header\n"
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
 		"       vv methods OUT [--starts N | --no-theory]\n"
+		"       vv peer CASE... [--runs DIR] [--out FILE]\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark.\n"
@@ -55,6 +56,9 @@ static void usage(FILE *f)
 		"       stress and energy, solver/theory.c, from N starts of the minimiser, default 6)\n"
 		"       with err_theory = |sigma / stress - 1| (verify/vv_methods.c); --no-theory leaves\n"
 		"       those columns nan.\n"
+		"peer   judges another code's runs (docs/foreign.md): each run folder DIR/<case>/s<k> brings\n"
+		"       run.json and snapshots; series.csv is derived from them by the solver's functions, then\n"
+		"       judged as judge does (the gate is not applied: nothing is recorded for another code).\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
@@ -301,7 +305,7 @@ static int write_results(const char *path, struct vv_case *vc, int nc, struct vv
 
 static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
 			  const struct vv_bench *b, const struct vv_checks *ck, const struct vv_gate *g,
-			  const struct vv_theory *th, const struct vv_table *paper)
+			  const struct vv_theory *th, const struct vv_table *paper, int peer)
 {
 	printf("vv judge: subset %s:", vc[0].subset);
 	for (int c = 0; c < nc; c++) {
@@ -336,6 +340,10 @@ static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs
 		if (!ck->c[i].pass)
 			printf("  FAIL %s = %.4g (%s %g): %s\n", ck->c[i].name, ck->c[i].value, ck->c[i].upper ? "<=" : ">=",
 			       ck->c[i].limit, ck->c[i].reason);
+	if (peer) {
+		printf("gate: %s\n", g->verdict);
+		return;
+	}
 	printf("gate: regression (%s) %s", g->regression_enforced ? "enforced" : "not enforced",
 	       g->regression_pass ? "PASS" : "FAIL");
 	for (int i = 0; i < g->nfail; i++)
@@ -508,9 +516,9 @@ int main(int argc, char **argv)
 		fprintf(stderr, "methods: %s/methods.csv (%zu rows)\n", dir, rows);
 		return 0;
 	}
-	int plan = !strcmp(argv[1], "plan");
-	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage or methods)\n", argv[1]);
+	int plan = !strcmp(argv[1], "plan"), peer = !strcmp(argv[1], "peer");
+	if (!plan && !peer && strcmp(argv[1], "judge")) {
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, peer, row, coverage or methods)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";
@@ -591,6 +599,8 @@ int main(int argc, char **argv)
 			struct mpf_error e2 = { 0 };
 			if (vv_run_read(&runs[c][r], vc[c].t_end, &e2))
 				snprintf(runs[c][r].message, sizeof runs[c][r].message, "%.255s", e2.msg);
+			if (peer && vv_peer_derive(&vc[c], &runs[c][r], &err))
+				goto fail;
 		}
 		snprintf(b[c].name, sizeof b[c].name, "%s", vc[c].name);
 		snprintf(b[c].method, sizeof b[c].method, "%s", vc[c].method);
@@ -601,6 +611,8 @@ int main(int argc, char **argv)
 		if (vv_method_find(vc[c].method)->judge(&vc[c], runs[c], nruns[c], datadir, &b[c], &ck, &err) ||
 		    vv_check_case(&vc[c], runs[c], nruns[c], &b[c], datadir, &ck, &err))
 			goto fail;
+		if (peer)
+			vv_peer_report(&vc[c], &b[c]);
 	}
 	/* Are the error bars right? Pooled over every benchmark (and radius), the
 	   realisations' scatter about their mean against their within-run errors: the
@@ -622,12 +634,14 @@ int main(int argc, char **argv)
 			     "within-run errors predict (1 when right; limit: a factor %g either way)",
 			     dof, ratio, VV_ERRBAR_FACTOR);
 	}
-	struct vv_gate g;
-	if (vv_gate_apply(gate, paper, subset, b, nc, &ck, &g, &err))
+	struct vv_gate g = { 0 };
+	if (peer)
+		snprintf(g.verdict, sizeof g.verdict, "not applied");
+	else if (vv_gate_apply(gate, paper, subset, b, nc, &ck, &g, &err))
 		goto fail;
 	/* the theory reference, from the first of [theory]'s benchmarks in this run */
 	struct vv_theory th = { 0 };
-	if (vv_word_in(vv_table_get(gate, "theory", "subsets"), subset)) {
+	if (!peer && vv_word_in(vv_table_get(gate, "theory", "subsets"), subset)) {
 		const char *tl = vv_table_get(gate, "theory", "benchmarks");
 		double ns = vv_table_num(gate, "theory", "starts");
 		for (int c = 0; c < nc && !th.computed; c++)
@@ -639,12 +653,13 @@ int main(int argc, char **argv)
 					fprintf(stderr, "vv: theory: %s\n", te.msg[0] ? te.msg : "gate.ini [theory] starts must be 2 to 64");
 			}
 	}
-	vv_gate_theory(gate, subset, b, nc, &th, &g);
+	if (!peer)
+		vv_gate_theory(gate, subset, b, nc, &th, &g);
 	if (write_results(out, vc, nc, runs, nruns, b, &ck, &g, &th, paper, gate, &err)) {
 		fprintf(stderr, "vv: %s\n", err.msg);
 		goto done;
 	}
-	print_summary(vc, nc, runs, nruns, b, &ck, &g, &th, paper);
+	print_summary(vc, nc, runs, nruns, b, &ck, &g, &th, paper, peer);
 	if (record) {
 		FILE *f = fopen(record, "w");
 		if (!f || vv_gate_record(f, gate, subset, b, nc, &ck) || fclose(f)) {

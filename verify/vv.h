@@ -53,6 +53,9 @@ struct vv_case {
 	double fit_t0, fit_t1;         /* oscillation: fit window */
 	double avg_window;             /* static benchmarks: average over the last avg_window */
 	double inner_gap[2], outer_gap[2], wall_margin;  /* menisci */
+	/* another code's runs (docs/foreign.md): the sigma it was given (NaN: none) and the
+	   density of the fluid around its drop (0: a free drop, as the suite's) */
+	double sigma_input, rho_outer;
 	struct vv_variant variant[VV_MAX_VARIANTS];
 	int nvariants;
 	struct case_params c;          /* the solver's reading of the same file */
@@ -195,6 +198,8 @@ struct vv_tavg {
 	int settled;
 };
 int vv_time_average(const double *t, const double *y, size_t n, double t0, double t1, struct vv_tavg *a);
+/* series.csv's columns by name; a name with a leading '?' is optional (NULL when the
+   file has no such column: another code's runs lack the suite's own energies) */
 int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
 		   const double **cols, int ncols, struct mpf_error *err);
 FILE *vv_data_open(const char *datadir, const char *name, const char *suffix, struct mpf_error *err);
@@ -235,6 +240,24 @@ double vv_max_rise(const double *e, size_t n);
 double vv_max_rate(const double *t, const double *e, size_t n);
 /* Largest |a_i - a_0|. */
 double vv_max_drift(const double *a, size_t n);
+
+/* --- another code's runs (vv_peer.c, docs/foreign.md) --- */
+/* Snapshot types of a foreign run: the benchmark's fluid, walls, another fluid (the
+   phase around a two-phase code's drop: not part of the benchmark's fluid) */
+enum { VV_PEER_FLUID = 0, VV_PEER_WALL = 1, VV_PEER_OTHER = 2 };
+/* The free-surface and interior flags of a snapshot's points by the solver's rule
+   (sim_flags_of on rho_s of the case's kernel), for the points of the case's fluid and
+   walls; 0 elsewhere. surface and interior (NULL: not wanted) hold s->n each, as 0 or 1
+   (the snapshot fields' representation). */
+int vv_peer_flags(const struct vv_case *vc, const struct data_snap *s, const double *type, double *surface,
+		  double *interior, struct mpf_error *err);
+/* Makes a foreign run folder a suite run folder: checks what the case's method needs
+   (an error names the missing file or field), writes series.csv from the snapshots
+   with the solver's own functions, and takes particles and fluid from them. */
+int vv_peer_derive(const struct vv_case *vc, struct vv_run *r, struct mpf_error *err);
+/* What a foreign judgement adds: the input sigma and the ratio to it, the period the
+   input implies (oscillation), the routes that are not applicable. */
+void vv_peer_report(const struct vv_case *vc, struct vv_bench *b);
 
 /* --- checks from the solver library and the run folders (vv_check.c) --- */
 int vv_check_case(const struct vv_case *vc, struct vv_run *runs, int nruns, const struct vv_bench *b,

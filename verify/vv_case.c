@@ -43,6 +43,8 @@ static const struct vkey vkeys[] = {
 	{ "wall_margin", T_NUM, F(wall_margin), 0, 1e6, "meniscus points at least this far from the walls" },
 	{ "variant", T_VARIANT, F(variant), 0, 0, "NAME key=value ...: an extra run (seed 1)" },
 	{ "subsets", T_WORDS, F(subsets), 0, 0, "the subsets that run this benchmark (default: full ci)" },
+	{ "sigma_input", T_NUM, F(sigma_input), 0, 1e9, "another code's runs: the sigma it was given (docs/foreign.md)" },
+	{ "rho_outer", T_NUM, F(rho_outer), 0, 1e9, "another code's drop: the density of the fluid around it (default 0)" },
 };
 #define NVKEYS (sizeof vkeys / sizeof vkeys[0])
 
@@ -218,6 +220,7 @@ int vv_case_load(struct vv_case *vc, const char *path, const char *subset, struc
 	if (st)
 		return st;
 	vc->realisations = 1;
+	vc->sigma_input = NAN;
 	vc->t_end = vc->c.t_end;
 	vc->snapshot_every = vc->c.snapshot_every;
 	struct vctx x = { .vc = vc };

@@ -11,7 +11,9 @@
    Birge-scaled when chi2/dof > 1. Beside it, each drop's surface energy per unit
    length (E_s + E_P) / (2 pi R), time-averaged like the pressures: the energy route,
    which for a liquid's surface gives the same sigma and here does not
-   (docs/findings.md: the film's states). */
+   (docs/findings.md: the film's states). Another code's runs (docs/foreign.md) have
+   neither the virial nor the suite's energies: their measure of record is their own
+   interior pressure p_int, and the energy route is not applicable. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -71,10 +73,12 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			continue;
 		int ri = i / K, k = i % K;
 		struct data_series s;
-		const char *names[] = { "t", "p_int", "p_layer", "vmax", "pm_int", "es", "ep", "n_surf" };
+		const char *names[] = { "t", "p_int", "p_layer", "vmax", "?pm_int", "?es", "?ep", "n_surf" };
 		const double *col[8];
 		if ((st = vv_series_cols(r, &s, names, col, 8, err)))
 			return st;
+		const double *rec = col[4] ? col[4] : col[1];
+		int energy = col[5] && col[6];
 		struct lap *l = &L[ri][k];
 		l->R = sqrt(r->fluid * c->l0 * c->l0 / M_PI);
 		/* energy and surface particles per unit length, one allocation for both */
@@ -84,14 +88,15 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			return mpf_fail(err, MPF_ENOMEM, "out of memory");
 		}
 		for (size_t q = 0; q < s.n; q++) {
-			epl[q] = (col[5][q] + col[6][q]) / (2 * M_PI * l->R);
+			epl[q] = energy ? (col[5][q] + col[6][q]) / (2 * M_PI * l->R) : NAN;
 			spl[q] = col[7][q] / (2 * M_PI * l->R);
 		}
 		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
-		int bad = vv_time_average(col[0], col[4], s.n, t0, t1, &l->pm) |
+		int bad = vv_time_average(col[0], rec, s.n, t0, t1, &l->pm) |
 			  vv_time_average(col[0], col[1], s.n, t0, t1, &l->p) |
-			  vv_time_average(col[0], col[2], s.n, t0, t1, &l->pl) |
-			  vv_time_average(col[0], epl, s.n, t0, t1, &l->en);
+			  vv_time_average(col[0], col[2], s.n, t0, t1, &l->pl);
+		if (vv_time_average(col[0], epl, s.n, t0, t1, &l->en) && energy)
+			bad = 1;
 		vv_time_average(col[0], spl, s.n, t0, t1, &l->ns);
 		free(epl);
 		struct vv_tavg vm;

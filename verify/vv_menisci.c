@@ -4,7 +4,8 @@
    rho g (h1 - h2) = sigma (1/R1 - 1/R2). A realisation's sigma is the mean over its
    snapshots, with the block-averaged standard error; the equilibrium rule (vv.h) is
    checked on h1 - h2 in every realisation; sigma and its error over the realisations
-   by vv_combine. */
+   by vv_combine. Another code's snapshots (docs/foreign.md) bring no surface flags: they
+   are found by the solver's rule (vv_peer_flags). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,9 +92,12 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 			if ((st = data_snap_read(paths[k], &s, err)))
 				break;
 			const double *type = data_snap_field(&s, "type", 1), *surf = data_snap_field(&s, "surface", 1);
-			if (!type || !surf)
+			double *own = type && !surf ? malloc(s.n * sizeof *own) : NULL;
+			if (own && !(st = vv_peer_flags(vc, &s, type, own, NULL, err)))
+				surf = own;
+			if (!st && (!type || !surf))
 				st = mpf_fail(err, MPF_EIO, "%s: no 'type' or 'surface' field", paths[k]);
-			else {
+			if (!st) {
 				/* the averaging window ends where the run did: at t_end, or where its
 				   adaptive end found it settled */
 				int inwin = s.t >= r->t - vc->avg_window - 1e-9 && s.t <= r->t + 1e-9 && m < 1024;
@@ -134,6 +138,7 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 						m2.st ? NAN : m2.fc.yc, m1.centre, m2.centre, sig);
 				}
 			}
+			free(own);
 			data_snap_free(&s);
 		}
 		for (size_t k = 0; k < np; k++)

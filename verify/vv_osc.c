@@ -2,7 +2,9 @@
 /* Droplet oscillation (seed section 3.1): the x radius of each realisation is fitted
    by c + A exp(-gamma t) cos(omega t + phi) over [fit_t0, fit_t1]; Eq. (12) for mode
    n = 2 in 2D with omega_0^2 = omega^2 + gamma^2 gives sigma (vv_sigma_oscillation).
-   R is the equivalent radius sqrt(N l0^2 / pi) of the N fluid particles.
+   R is the equivalent radius sqrt(N l0^2 / pi) of the N fluid particles. Around
+   another code's drop a fluid of density rho_outer (a case key; 0 for the suite's free
+   drop) oscillates with it: the inertia in Eq. (12) is then rho + rho_outer.
    A realisation's error: the fit covariance (white-noise) inflated by the statistical
    inefficiency of the fit's residuals, which are correlated over a period; sigma and
    its error over the realisations by vv_combine. */
@@ -62,7 +64,7 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 {
 	(void)ck;
 	const struct case_params *c = &vc->c;
-	double rho = c->mass / (c->l0 * c->l0), R = NAN;
+	double rho = c->mass / (c->l0 * c->l0), R = NAN, inertia = rho + vc->rho_outer;
 	double per[VV_MAX_REAL], gam[VV_MAX_REAL], errk[VV_MAX_REAL] = { 0 }, edge[VV_MAX_REAL], ineff[VV_MAX_REAL];
 	double es0[VV_MAX_REAL], es1[VV_MAX_REAL], amp[VV_MAX_REAL], lit[VV_MAX_REAL];
 	int K = 0, wrote = 0, st = MPF_OK;
@@ -73,14 +75,15 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 		if (!r->ok)
 			continue;
 		struct data_series s;
-		const char *names[] = { "t", "rx", "rx_edge", "es" };
+		/* es: the suite's surface energy, which another code's runs do not have */
+		const char *names[] = { "t", "rx", "rx_edge", "?es" };
 		const double *col[4];
 		if ((st = vv_series_cols(r, &s, names, col, 4, err)))
 			return st;
 		double Rr = sqrt(r->fluid * c->l0 * c->l0 / M_PI);
 		struct osc o, oe;
-		osc_fit(col[0], col[1], s.n, vc->fit_t0, vc->fit_t1, rho, Rr, &o);
-		osc_fit(col[0], col[2], s.n, vc->fit_t0, vc->fit_t1, rho, Rr, &oe);
+		osc_fit(col[0], col[1], s.n, vc->fit_t0, vc->fit_t1, inertia, Rr, &o);
+		osc_fit(col[0], col[2], s.n, vc->fit_t0, vc->fit_t1, inertia, Rr, &oe);
 		b->run_sigma[i] = o.sigma;
 		if (o.st)
 			snprintf(notes + strlen(notes), sizeof notes - strlen(notes), "%s: fit of rx failed (%s); ",
@@ -93,10 +96,10 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 			per[K] = o.st ? NAN : 2 * M_PI / o.fd.omega;
 			gam[K] = o.st ? NAN : o.fd.gamma;
 			amp[K] = o.st ? NAN : o.fd.A;
-			lit[K] = o.st ? NAN : vv_eq12_sigma(o.fd.omega * o.fd.omega, rho, Rr);
+			lit[K] = o.st ? NAN : vv_eq12_sigma(o.fd.omega * o.fd.omega, inertia, Rr);
 			edge[K] = oe.sigma;
-			es0[K] = col[3][0] / (2 * M_PI * Rr);
-			es1[K] = col[3][s.n - 1] / (2 * M_PI * Rr);
+			es0[K] = col[3] ? col[3][0] / (2 * M_PI * Rr) : NAN;
+			es1[K] = col[3] ? col[3][s.n - 1] / (2 * M_PI * Rr) : NAN;
 			K++;
 		}
 		if (!r->extra && !wrote) {

@@ -19,9 +19,11 @@ int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *co
 	char path[700];
 	snprintf(path, sizeof path, "%s/series.csv", r->dir);
 	int st = data_series_read(path, s, err);
-	for (int k = 0; !st && k < ncols; k++)
-		if (!(cols[k] = data_series_col(s, names[k])))
+	for (int k = 0; !st && k < ncols; k++) {
+		int optional = names[k][0] == '?';
+		if (!(cols[k] = data_series_col(s, names[k] + optional)) && !optional)
 			st = mpf_fail(err, MPF_EIO, "%s: no column '%s'", path, names[k]);
+	}
 	if (!st && s->n < 2)
 		st = mpf_fail(err, MPF_EIO, "%s: fewer than two rows", path);
 	if (st && s->col)
