@@ -86,30 +86,54 @@ static void disk(struct pts *P, double R, double p)
 				add(P, 0.01 * i, 0.01 * j, VV_PEER_FLUID, p);
 }
 
-/* The judge's path of vv peer for one case: load, runs, run.json, derive, judge. */
-static int judge(const char *case_path, struct vv_case *vc, struct vv_run *runs, struct vv_bench *b,
-		 struct vv_checks *ck, struct mpf_error *err)
+/* One judgement: the case, its runs, the benchmark's values and checks. */
+struct judged {
+	struct vv_case vc;
+	struct vv_run runs[VV_MAX_RUNS];
+	struct vv_bench b;
+	struct vv_checks ck;
+	struct mpf_error err;
+};
+
+/* The judge's path of vv peer for one case: load, runs, run.json, derive, judge; the
+   status, with j (calloc'd) in *out for judged_free. */
+static int judge(const char *case_path, struct judged **out)
 {
+	struct judged *j = *out = calloc(1, sizeof *j);
+	assert_non_null(j);
 	char root[600], data[600];
 	snprintf(root, sizeof root, "%s/runs", tmp_dir());
 	snprintf(data, sizeof data, "%s/data", tmp_dir());
 	assert_int_equal(vv_mkdirs(data), 0);
-	assert_int_equal(vv_case_load(vc, case_path, "full", err), MPF_OK);
+	assert_int_equal(vv_case_load(&j->vc, case_path, "full", &j->err), MPF_OK);
 	int n = 0, st;
-	assert_int_equal(vv_case_runs(vc, root, runs, &n, err), MPF_OK);
+	assert_int_equal(vv_case_runs(&j->vc, root, j->runs, &n, &j->err), MPF_OK);
 	for (int r = 0; r < n; r++) {
 		struct mpf_error e2 = { 0 };
-		vv_run_read(&runs[r], vc->t_end, &e2);
-		if ((st = vv_peer_derive(vc, &runs[r], err)))
+		vv_run_read(&j->runs[r], j->vc.t_end, &e2);
+		if ((st = vv_peer_derive(&j->vc, &j->runs[r], &j->err)))
 			return st;
 	}
-	memset(b, 0, sizeof *b);
-	b->run_sigma = calloc(n, sizeof(double));
-	assert_non_null(b->run_sigma);
-	st = vv_method_find(vc->method)->judge(vc, runs, n, data, b, ck, err);
+	j->b.run_sigma = calloc(n, sizeof(double));
+	assert_non_null(j->b.run_sigma);
+	st = vv_method_find(j->vc.method)->judge(&j->vc, j->runs, n, data, &j->b, &j->ck, &j->err);
 	if (!st)
-		vv_peer_report(vc, b);
+		vv_peer_report(&j->vc, j->runs, n, &j->b);
 	return st;
+}
+
+static struct judged *judge_ok(const char *case_path)
+{
+	struct judged *j;
+	assert_int_equal(judge(case_path, &j), MPF_OK);
+	return j;
+}
+
+static void judged_free(struct judged *j)
+{
+	vv_bench_free(&j->b);
+	free(j->ck.c);
+	free(j);
 }
 
 static const double OSC_W = 2 * M_PI / 0.5, OSC_G = 0.5, OSC_A = 0.05;
@@ -144,32 +168,27 @@ static void test_peer_oscillation(void **state)
 	(void)state;
 	const char *path = osc_case();
 	osc_fixture(run_dir("drop/s1"), 0);
-	struct vv_case vc;
-	struct vv_run runs[VV_MAX_RUNS];
-	struct vv_bench b;
-	struct vv_checks ck = { 0 };
-	struct mpf_error err = { 0 };
-	assert_int_equal(judge(path, &vc, runs, &b, &ck, &err), MPF_OK);
+	struct judged *j = judge_ok(path);
+	const struct vv_bench *b = &j->b;
 	/* R: the equivalent radius of the drop's points (the other fluid's point is not one) */
-	assert_int_equal(runs[0].fluid, 305);
-	assert_int_equal(runs[0].particles, 306);
+	assert_int_equal(j->runs[0].fluid, 305);
+	assert_int_equal(j->runs[0].particles, 306);
 	double R = sqrt(305 * 1e-4 / M_PI), sigma = 2.0 * R * R * R * (OSC_W * OSC_W + OSC_G * OSC_G) / 6;
-	const struct vv_item *T = vv_get(&b, "period"), *Tin = vv_get(&b, "period_input"), *g = vv_get(&b, "gamma");
+	const struct vv_item *T = vv_get(b, "period"), *Tin = vv_get(b, "period_input"), *g = vv_get(b, "gamma");
 	assert_non_null(T);
 	assert_non_null(Tin);
 	assert_non_null(g);
-	print_message("  synthetic drop: period %.9f (0.5), gamma %.9f (0.5), sigma %.9f (%.9f)\n", T->v, g->v, b.sigma,
+	print_message("  synthetic drop: period %.9f (0.5), gamma %.9f (0.5), sigma %.9f (%.9f)\n", T->v, g->v, b->sigma,
 		      sigma);
 	assert_true(fabs(T->v - 0.5) < 1e-6);
 	assert_true(fabs(g->v - OSC_G) < 1e-5);
-	assert_true(fabs(b.sigma - sigma) < 1e-6 * sigma);
+	assert_true(fabs(b->sigma - sigma) < 1e-6 * sigma);
 	/* the period the input sigma implies, with the same inertia */
 	assert_true(fabs(Tin->v - vv_eq12_period(0.02, 2.0, R)) < 1e-12);
-	assert_true(fabs(vv_get(&b, "sigma_over_input")->v - b.sigma / 0.02) < 1e-12);
-	assert_non_null(strstr(vv_get(&b, "energy_route")->s, "not applicable"));
-	assert_true(isnan(vv_get(&b, "es_per_length_t0")->v));
-	vv_bench_free(&b);
-	free(ck.c);
+	assert_true(fabs(vv_get(b, "sigma_over_input")->v - b->sigma / 0.02) < 1e-12);
+	assert_non_null(strstr(vv_get(b, "energy_route")->s, "not applicable"));
+	assert_true(isnan(vv_get(b, "es_per_length_t0")->v));
+	judged_free(j);
 }
 
 /* The menisci: inner gap [0.035, 0.155] (plates at x in [0, 0.04) and [0.16, 0.2)), outer
@@ -207,21 +226,16 @@ static void test_peer_menisci(void **state)
 		write_snap(dir, k, 0.25 * k, P, 0, 0);
 	write_run_json(dir, 1);
 	free(P);
-	struct vv_case vc;
-	struct vv_run runs[VV_MAX_RUNS];
-	struct vv_bench b;
-	struct vv_checks ck = { 0 };
-	struct mpf_error err = { 0 };
-	assert_int_equal(judge(path, &vc, runs, &b, &ck, &err), MPF_OK);
+	struct judged *j = judge_ok(path);
+	const struct vv_bench *b = &j->b;
 	double sigma = 1.0 * 1.0 * (MEN_H1 - MEN_H2) / (1 / MEN_R1 - 1 / MEN_R2);
-	const struct vv_item *h = vv_get(&b, "h1_minus_h2"), *r1 = vv_get(&b, "r1"), *r2 = vv_get(&b, "r2");
+	const struct vv_item *h = vv_get(b, "h1_minus_h2"), *r1 = vv_get(b, "r1"), *r2 = vv_get(b, "r2");
 	print_message("  synthetic menisci: h1 - h2 %.9f (0.4), R1 %.9f (0.1), R2 %.9f (0.6), sigma %.9f (%.9f)\n",
-		      h->v, r1->v, r2->v, b.sigma, sigma);
+		      h->v, r1->v, r2->v, b->sigma, sigma);
 	assert_true(fabs(h->v - (MEN_H1 - MEN_H2)) < 1e-9);
 	assert_true(fabs(r1->v - MEN_R1) < 1e-9 && fabs(r2->v - MEN_R2) < 1e-9);
-	assert_true(fabs(b.sigma - sigma) < 1e-9 * sigma);
-	vv_bench_free(&b);
-	free(ck.c);
+	assert_true(fabs(b->sigma - sigma) < 1e-9 * sigma);
+	judged_free(j);
 }
 
 /* Disks of R = 0.1, 0.2, 0.3 whose every fluid particle has the pressure 0.05 / R + 0.3
@@ -251,35 +265,26 @@ static void test_peer_laplace(void **state)
 		write_run_json(dir, 1);
 	}
 	free(P);
-	struct vv_case vc;
-	struct vv_run runs[VV_MAX_RUNS];
-	struct vv_bench b;
-	struct vv_checks ck = { 0 };
-	struct mpf_error err = { 0 };
-	assert_int_equal(judge(path, &vc, runs, &b, &ck, &err), MPF_OK);
-	const struct vv_item *c = vv_get(&b, "intercept"), *e = vv_get(&b, "sigma_energy");
-	print_message("  synthetic drops: sigma %.9f (0.05), intercept %.9f (0.3)\n", b.sigma, c->v);
-	assert_true(fabs(b.sigma - 0.05) < 1e-9);
+	struct judged *j = judge_ok(path);
+	const struct vv_bench *b = &j->b;
+	const struct vv_item *c = vv_get(b, "intercept"), *e = vv_get(b, "sigma_energy");
+	print_message("  synthetic drops: sigma %.9f (0.05), intercept %.9f (0.3)\n", b->sigma, c->v);
+	assert_true(fabs(b->sigma - 0.05) < 1e-9);
 	assert_true(fabs(c->v - 0.3) < 1e-9);
 	assert_true(isnan(e->v));   /* the energy route: not applicable */
-	assert_true(fabs(vv_get(&b, "sigma_over_input")->v - 1) < 1e-7);
-	vv_bench_free(&b);
-	free(ck.c);
+	assert_true(fabs(vv_get(b, "sigma_over_input")->v - 1) < 1e-7);
+	judged_free(j);
 }
 
 /* A piece missing: the error names the file and what is missing. */
 static void expect_error(const char *case_path, const char *fragment, const char *file)
 {
-	struct vv_case vc;
-	struct vv_run runs[VV_MAX_RUNS];
-	struct vv_bench b = { 0 };
-	struct vv_checks ck = { 0 };
-	struct mpf_error err = { 0 };
-	assert_int_not_equal(judge(case_path, &vc, runs, &b, &ck, &err), MPF_OK);
-	print_message("  %s\n", err.msg);
-	assert_non_null(strstr(err.msg, fragment));
-	assert_non_null(strstr(err.msg, file));
-	free(ck.c);
+	struct judged *j;
+	assert_int_not_equal(judge(case_path, &j), MPF_OK);
+	print_message("  %s\n", j->err.msg);
+	assert_non_null(strstr(j->err.msg, fragment));
+	assert_non_null(strstr(j->err.msg, file));
+	judged_free(j);
 }
 
 static void test_peer_missing(void **state)

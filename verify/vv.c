@@ -59,6 +59,7 @@ static void usage(FILE *f)
 		"peer   judges another code's runs (docs/foreign.md): each run folder DIR/<case>/s<k> brings\n"
 		"       run.json and snapshots; series.csv is derived from them by the solver's functions, then\n"
 		"       judged as judge does (the gate is not applied: nothing is recorded for another code).\n"
+		"       A folder of mpf's own (with its case.txt) is judged as it is, beside them.\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
@@ -612,7 +613,7 @@ int main(int argc, char **argv)
 		    vv_check_case(&vc[c], runs[c], nruns[c], &b[c], datadir, &ck, &err))
 			goto fail;
 		if (peer)
-			vv_peer_report(&vc[c], &b[c]);
+			vv_peer_report(&vc[c], runs[c], nruns[c], &b[c]);
 	}
 	/* Are the error bars right? Pooled over every benchmark (and radius), the
 	   realisations' scatter about their mean against their within-run errors: the
@@ -629,10 +630,12 @@ int main(int argc, char **argv)
 		double ratio = dof ? sqrt(chi2 / dof) : NAN;
 		/* sd: sqrt(chi2 / dof) is known to about 1 / sqrt(2 dof) of itself */
 		double q = fmax(ratio, 1.0 / ratio);
-		vv_check_add(&ck, "all.error_bars", q, dof ? q / sqrt(2.0 * dof) : 0.0, VV_ERRBAR_FACTOR, 1,
-			     "pooled over %d degrees of freedom, the realisations scatter %.2f times what their "
-			     "within-run errors predict (1 when right; limit: a factor %g either way)",
-			     dof, ratio, VV_ERRBAR_FACTOR);
+		/* another code's single realisations have no scatter to hold their errors to */
+		if (!peer || dof)
+			vv_check_add(&ck, "all.error_bars", q, dof ? q / sqrt(2.0 * dof) : 0.0, VV_ERRBAR_FACTOR, 1,
+				     "pooled over %d degrees of freedom, the realisations scatter %.2f times what "
+				     "their within-run errors predict (1 when right; limit: a factor %g either way)",
+				     dof, ratio, VV_ERRBAR_FACTOR);
 	}
 	struct vv_gate g = { 0 };
 	if (peer)

@@ -253,11 +253,13 @@ int vv_peer_flags(const struct vv_case *vc, const struct data_snap *s, const dou
 		  double *interior, struct mpf_error *err);
 /* Makes a foreign run folder a suite run folder: checks what the case's method needs
    (an error names the missing file or field), writes series.csv from the snapshots
-   with the solver's own functions, and takes particles and fluid from them. */
+   with the solver's own functions, and takes particles and fluid from them. A folder of
+   the suite's own solver (with mpf's case.txt) is left as it is. */
 int vv_peer_derive(const struct vv_case *vc, struct vv_run *r, struct mpf_error *err);
-/* What a foreign judgement adds: the input sigma and the ratio to it, the period the
-   input implies (oscillation), the routes that are not applicable. */
-void vv_peer_report(const struct vv_case *vc, struct vv_bench *b);
+/* What a foreign judgement adds (nothing for the suite's own runs): the input sigma and
+   the ratio to it, the period the input implies (oscillation), the routes that are not
+   applicable. */
+void vv_peer_report(const struct vv_case *vc, const struct vv_run *runs, int nruns, struct vv_bench *b);
 
 /* --- checks from the solver library and the run folders (vv_check.c) --- */
 int vv_check_case(const struct vv_case *vc, struct vv_run *runs, int nruns, const struct vv_bench *b,

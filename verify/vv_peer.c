@@ -5,10 +5,12 @@
    the interior pressure, the surface counts) is derived here from the snapshots by the
    solver's own functions (sim_shape_of; rho_s and the flags of sim_flags_of), so that the
    folder becomes a suite run folder and the benchmark's judge reads it as it reads the
-   suite's runs: one judge, no second formula. */
+   suite's runs: one judge, no second formula. A folder of the suite's own solver (it has
+   mpf's case.txt) is judged as it is, so that one judgement holds both codes' drops. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "output.h"
 #include "sim.h"
@@ -157,8 +159,18 @@ done:
 	return st;
 }
 
+/* A run folder of the suite's own solver: mpf writes case.txt, a foreign run brings none. */
+static int suite_run(const struct vv_run *r)
+{
+	char path[700];
+	snprintf(path, sizeof path, "%s/case.txt", r->dir);
+	return access(path, F_OK) == 0;
+}
+
 int vv_peer_derive(const struct vv_case *vc, struct vv_run *r, struct mpf_error *err)
 {
+	if (r->found && suite_run(r))
+		return MPF_OK;
 	if (!r->found)
 		return mpf_fail(err, MPF_EIO, "%s/run.json: missing: a run brings run.json with its status and the "
 				"time it reached, t (%s)", r->dir, FOREIGN_DOC);
@@ -206,8 +218,10 @@ int vv_peer_derive(const struct vv_case *vc, struct vv_run *r, struct mpf_error 
 	return output_commit(&o, err);
 }
 
-void vv_peer_report(const struct vv_case *vc, struct vv_bench *b)
+void vv_peer_report(const struct vv_case *vc, const struct vv_run *runs, int nruns, struct vv_bench *b)
 {
+	if (nruns > 0 && runs[0].found && suite_run(&runs[0]))
+		return;
 	vv_put_text(b, "runs_of", "another code (%s): series.csv derived from its snapshots", FOREIGN_DOC);
 	vv_put_text(b, "energy_route", "not applicable: it needs the suite's potential (E_s, E_P)");
 	if (vc->rho_outer > 0)
