@@ -258,6 +258,22 @@ study: $(O)/study/amplitude/amplitude.csv $(O)/study/methods.csv $(STUDY_ROWS) v
 	@column -s, -t < $(O)/study/study.csv | cut -c1-200
 # --- end study ---
 
+# --- peers ---
+# `make peers`: another code judged (docs/foreign.md, peers/peers.sh): PySPH, installed by
+# `.ci/deps peers`, runs its bundled oscillating drop and build/mpf the suite's drop of the
+# same size, one after the other, each on PEERS_THREADS threads; PySPH's output is
+# converted by peers/pysph_adapter.py and judged by `vv peer`; out/peers/ and the report's
+# section "Another code judged" (report-values). Not in verify, test or CI.
+PEERS_THREADS := 2
+$(B)/.deps-peers: .ci/deps
+	@mkdir -p $(B)
+	@$(DEPS) peers
+	@touch $@
+.PHONY: peers
+peers: $(B)/.deps-peers $(B)/mpf $(B)/vv $(B)/report-values
+	@PEERS_THREADS=$(PEERS_THREADS) sh peers/peers.sh $(B) $(O)
+# --- end peers ---
+
 bench: $(B)/mpf
 	@sh verify/bench.sh $(B)
 # the cost per particle-step against N, CHOLMOD simplicial and supernodal and AMG (10^3 to 10^5 particles;
@@ -354,10 +370,13 @@ clean:
 #:   make -j2 study-drop-states  the R = 0.3 drop of the capillary pressure, seeds 1 to 9: about 25 min
 #:   make -j2 study-error-bars   the CI subset for seeds 1 to 9, judged in three sets: about
 #:                         50 min beyond gate-ci's runs
+#:   make peers            another code judged: PySPH's oscillating drop (installs python3-pysph) beside
+#:                         the suite's drop of its size, judged into out/peers/: about 13 min on 2 idle cores
 #:   make clean            remove build/ and out/
 #: Variables: B=DIR and O=DIR (the build and output folders), RUN='LAUNCHER' (put before every
 #:   solver run, e.g. RUN='srun -n1 -c1 --exclusive'), CC (default gcc), CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS (added to
-#:   the build's own; CFLAGS replaces the default -O2), FUZZ_TIME, VV_SUBSET (full or ci).
+#:   the build's own; CFLAGS replaces the default -O2), FUZZ_TIME, VV_SUBSET (full or ci),
+#:   PEERS_THREADS (make peers: the threads of each code, default 2).
 .PHONY: help
 help:
 	@sed -n 's/^#: \{0,1\}//p' $(firstword $(MAKEFILE_LIST))

@@ -24,15 +24,6 @@ static void against(FILE *f, double ours, double ref)
 		fabs(d) <= MATCH_REL ? "\\textcolor{okgreen}{matches within 10\\,\\%}" : "\\textcolor{red}{does not match}");
 }
 
-static void pm(FILE *f, double v, double e, int digits)
-{
-	tex_num(f, v, digits);
-	if (isfinite(v) && isfinite(e)) {
-		fputs(" $\\pm$ ", f);
-		tex_num(f, e, 2);
-	}
-}
-
 /* "inside" / "outside" the reproduction band (vv judge), or nothing when sigma is missing */
 static void band(FILE *f, const struct ctx *c, int b)
 {
@@ -48,7 +39,7 @@ static void drop_item(FILE *f, const struct ctx *c)
 	double T = jnum(jkey(d, "paper_period"));
 	double P = jnum(jkey(d, "period"));
 	fputs("\\item \\textbf{Droplet oscillation:} period ", f);
-	pm(f, P, jnum(jkey(d, "period_err")), 4);
+	tex_pm(f, P, jnum(jkey(d, "period_err")), 4);
 	fputs("~s (damping rate ", f);
 	tex_num(f, jnum(jkey(d, "gamma")), 3);
 	fputs("~1/s); the paper's $\\sigma = ", f);
@@ -64,7 +55,7 @@ static void drop_item(FILE *f, const struct ctx *c)
 	fputs("~m (ours)", f);
 	against(f, P, T);
 	fputs("; our $\\sigma = $ ", f);
-	pm(f, c->sigma[B_DROP], c->sigma_err[B_DROP], 4);
+	tex_pm(f, c->sigma[B_DROP], c->sigma_err[B_DROP], 4);
 	fputs("~N/m", f);
 	band(f, c, B_DROP);
 	fputs(".\n", f);
@@ -76,15 +67,15 @@ static void press_item(FILE *f, const struct ctx *c)
 	press_measures(c, &m, &e);
 	fputs("\\item \\textbf{Capillary pressure:} the mechanical (virial) interior pressure, the measure of "
 	      "record, gives $\\sigma = $ ", f);
-	pm(f, m.sigma, m.sigma_err, 4);
+	tex_pm(f, m.sigma, m.sigma_err, 4);
 	fputs("~N/m with intercept ", f);
-	pm(f, m.intercept, m.intercept_err, 3);
+	tex_pm(f, m.intercept, m.intercept_err, 3);
 	fputs("~N/m", f);
 	band(f, c, B_PRESS);
 	fputs("; the paper's Eq.~(6) pressure, shown beside it, gives $\\sigma = $ ", f);
-	pm(f, e.sigma, e.sigma_err, 4);
+	tex_pm(f, e.sigma, e.sigma_err, 4);
 	fputs("~N/m with intercept ", f);
-	pm(f, e.intercept, e.intercept_err, 3);
+	tex_pm(f, e.intercept, e.intercept_err, 3);
 	fputs("~N/m; the paper has $\\sigma = ", f);
 	tex_in_math(f, "%g", c->paper[B_PRESS]);
 	fputs("$~N/m through the origin. ", f);
@@ -131,7 +122,7 @@ static void rise_item(FILE *f, const struct ctx *c)
 	fputs(", $R_2 = $ ", f);
 	tex_num(f, jnum(jkey(r, "r2")), 3);
 	fputs("~m give $\\sigma = $ ", f);
-	pm(f, c->sigma[B_RISE], c->sigma_err[B_RISE], 4);
+	tex_pm(f, c->sigma[B_RISE], c->sigma_err[B_RISE], 4);
 	fputs("~N/m", f);
 	band(f, c, B_RISE);
 	fputs(".\n", f);
@@ -145,11 +136,11 @@ static void film_item(FILE *f, const struct ctx *c)
 	press_measures(c, &m, &e);
 	fputs("\\item \\textbf{Flat film} (no paper value): surface stress "
 	      "$\\int (p_{yy} - p_{xx})\\,dA / (2 L_x) = $ ", f);
-	pm(f, s, c->sigma_err[B_FILM], 4);
+	tex_pm(f, s, c->sigma_err[B_FILM], 4);
 	fputs("~N/m against the surface energy $(E_s + E_P)/(2 L_x) = $ ", f);
 	double Ee = jnum(jkey(o, "sigma_energy_err"));
 	if (isfinite(Ee))
-		pm(f, E, Ee, 4);
+		tex_pm(f, E, Ee, 4);
 	else
 		tex_num(f, E, 4);
 	fputs("~N/m", f);
@@ -159,7 +150,7 @@ static void film_item(FILE *f, const struct ctx *c)
 	double pe = jnum(jkey(po, "sigma_energy")), pee = jnum(jkey(po, "sigma_energy_err"));
 	if (isfinite(pe)) {
 		fputs("; the drops' energy per length, $(E_s + E_P)/(2\\pi R)$ taken to $1/R = 0$, is ", f);
-		pm(f, pe, pee, 4);
+		tex_pm(f, pe, pee, 4);
 		fputs("~N/m", f);
 	}
 	fputs(". A liquid's surface has stress equal to energy. Here the energy route agrees across geometries "
@@ -254,9 +245,9 @@ static void consistency(FILE *f, const struct ctx *c)
 	double te = jnum(jkey(th, "energy")), ts = jnum(jkey(th, "stress"));
 	if (isfinite(te)) {
 		fputs("its reconstructed flat face ", f);
-		pm(f, te, jnum(jkey(th, "energy_se")), 5);
+		tex_pm(f, te, jnum(jkey(th, "energy_se")), 5);
 		fputs(" (surface energy; surface stress ", f);
-		pm(f, ts, jnum(jkey(th, "stress_se")), 4);
+		tex_pm(f, ts, jnum(jkey(th, "stress_se")), 4);
 		fprintf(f, ", %.0f starts). ", jnum(jkey(th, "starts")));
 	}
 	const char *tn = jstr(jkey(t, "note"));

@@ -105,6 +105,16 @@ void tex_num(FILE *f, double v, int digits)
 		fprintf(f, "$%s\\times10^{%d}$", b, ex);
 }
 
+/* v +- e: v with `digits` significant digits, e with two (e left out when not finite) */
+void tex_pm(FILE *f, double v, double e, int digits)
+{
+	tex_num(f, v, digits);
+	if (isfinite(v) && isfinite(e)) {
+		fputs(" $\\pm$ ", f);
+		tex_num(f, e, 2);
+	}
+}
+
 /* A value of a key = value file: a number as tex_num (case.txt writes %.17g), else text. */
 void tex_value(FILE *f, const char *s)
 {

@@ -95,6 +95,7 @@ int main(int argc, char **argv)
 	write_select(&c);
 	write_plot_data(&c);
 	write_values(&c);
+	write_peers(&c);
 	json_object_put(c.res);
 	return 0;
 }

@@ -78,6 +78,7 @@ int listed(const char *list, const char *name);
 void tex_text(FILE *f, const char *s);
 void tex_in_math(FILE *f, const char *fmt, double v);
 void tex_num(FILE *f, double v, int digits);
+void tex_pm(FILE *f, double v, double e, int digits);
 void tex_value(FILE *f, const char *s);
 void tex_json(FILE *f, struct json_object *o);
 void macro_begin(FILE *f, const char *name);
@@ -109,6 +110,10 @@ void write_sentences(FILE *f, struct ctx *c);
 /* --- the study's sections, "Where methods fail" and "Speed against accuracy", from
    OUT/study/methods.csv and calibration.csv (study.c) --- */
 void write_study(FILE *f, struct ctx *c);
+
+/* --- another code judged (peers.c): OUT/peers/ (make peers) into OUT/report/peers.tex,
+   the report's section, and OUT/peers/peers.csv, the numbers --- */
+void write_peers(struct ctx *c);
 
 /* --- page one: against the paper, the consistency gate, the error bars (compare.c) --- */
 void write_compare(FILE *f, struct ctx *c);
