@@ -371,7 +371,8 @@ clean:
 #:   make -j2 study-error-bars   the CI subset for seeds 1 to 9, judged in three sets: about
 #:                         50 min beyond gate-ci's runs
 #:   make peers            another code judged: PySPH's oscillating drop (installs python3-pysph) beside
-#:                         the suite's drop of its size, judged into out/peers/: about 13 min on 2 idle cores
+#:                         the suite's drop of its size, judged into out/peers/: about 15 min on 2 idle cores
+#:                         (44 min measured with the machine shared)
 #:   make clean            remove build/ and out/
 #: Variables: B=DIR and O=DIR (the build and output folders), RUN='LAUNCHER' (put before every
 #:   solver run, e.g. RUN='srun -n1 -c1 --exclusive'), CC (default gcc), CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS (added to

@@ -168,16 +168,15 @@ void write_peers(struct ctx *c)
 	tex_in_math(f, "%g", rho + (isfinite(rho_out) ? rho_out : 0));
 	fputs("$ of a drop in a fluid). From the period, PySPH's $\\sigma = $ ", f);
 	tex_pm(f, p[0].sigma, p[0].sigma_err, 4);
-	fputs(", ", f);
+	fputs(" (the fit's error, inflated by its residuals' correlation, as for the suite's realisations): ", f);
 	tex_pm(f, ratio, ratio_err, 3);
 	fputs(" times its input", f);
 	if (isfinite(ratio) && isfinite(ratio_err) && ratio_err > 0) {
-		fputs(" (", f);
+		fputs(", ", f);
 		tex_num(f, fabs(ratio - 1) / ratio_err, 2);
-		fputs(" standard errors from it)", f);
+		fputs(" standard errors from it", f);
 	}
-	fputs(" (the error: the fit's, inflated by its residuals' correlation, as for the suite's "
-	      "realisations). The energy route is not applicable: it needs the suite's potential.\n\n", f);
+	fputs(". The energy route is not applicable: it needs the suite's potential.\n\n", f);
 	fputs("\\begin{center}\\small\\begin{tabular}{lrrrrrrrr}\n\\hline\ncode & particles (drop) & threads & steps & "
 	      "wall [s] & $\\mu$s per particle-step & period [s] & periods & wall per period [s] \\\\\n\\hline\n", f);
 	row(f, &p[0]);
