@@ -103,6 +103,10 @@ void write_study(FILE *f, struct ctx *c);
    with a message on stderr --- */
 int write_reproduction(FILE *f, const char *adoption);
 
+/* --- another code judged (peers.c): OUT/peers/ (make peers) into OUT/report/peers.tex,
+   the report's section, and OUT/peers/peers.csv, the numbers --- */
+void write_peers(struct ctx *c);
+
 /* --- page one: against the paper, the consistency gate, the error bars (compare.c) --- */
 void write_compare(FILE *f, struct ctx *c);
 /* each paper benchmark against the paper, said once (compare.c): page one and the captions */

@@ -4,7 +4,11 @@
 #ifndef MPF_DIAGNOSTICS_H
 #define MPF_DIAGNOSTICS_H
 
+#include <stddef.h>
+
 struct sim;
+struct particles;
+struct nlist;
 
 struct diag {
 	double t, ekin, ep, es, eg, dissipated, px, py, lz;
@@ -19,6 +23,17 @@ struct diag {
 	double pixx, piyy, pixy;
 };
 void sim_flags(struct sim *s);   /* surface / interior flags */
+/* The flags of P from its rho_s: surface on fluid with rho_s < thr, interior on fluid
+   with no surface particle closer than res (nl: pairs r < res at least); sim_flags,
+   and the judge on another code's particles (verify/vv_peer.c) */
+void sim_flags_of(struct particles *P, const struct nlist *nl, double thr, double res);
+/* The shape of n particles at (x, y): the centroid, the x and y radii 2 sqrt<(x - xc)^2>
+   (R for a uniform disk) and the half extents; sim_diagnose's, and the judge's on
+   another code's drop (verify/vv_peer.c) */
+struct sim_shape {
+	double xc, yc, rx, ry, rx_edge, ry_edge;
+};
+void sim_shape_of(const double *x, const double *y, size_t n, struct sim_shape *sh);
 /* The per-particle output fields at the current state: the flags, e_s and p_mech;
    returns the surface energy and fills the pair virial v (xx, yy, xy). */
 double sim_fields(struct sim *s, double v[3]);

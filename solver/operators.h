@@ -4,12 +4,19 @@
 #ifndef MPF_OPERATORS_H
 #define MPF_OPERATORS_H
 
+#include <stddef.h>
+
 struct sim;
+struct nlist;
+struct kernel;
 
 void ops_pairs(struct sim *s);
 void ops_density(struct sim *s);
 /* rho_s,i = rho0 (self + sum_j Ws(r_ij)) / Ns0 over fluid and wall, Eq. (8) */
 void ops_surface_density(struct sim *s);
+/* The same for the n particles of a neighbour list with the kernel k, into rhos: also
+   the judge's, on another code's particles (verify/vv_peer.c) */
+void ops_surface_density_of(const struct nlist *nl, const struct kernel *k, size_t n, double *rhos);
 /* div_k = (1/Cn) sum_j (u_j - u_k) . e_kj (-W'_kj), for all k (fluid and wall) */
 void ops_divergence(const struct sim *s, const double *u, const double *v, double *div);
 /* F_i += V sum_j (f_i + f_j) c_ij on fluid i: the force of a pressure field f */

@@ -36,6 +36,7 @@ static void usage(FILE *f)
 		"       vv settling OUT DIR... | vv protocol OUT LONG DIR...\n"
 		"       vv progress start COSTS STATE [GOAL...] | vv progress done COSTS STATE RUN\n"
 		"       vv cost [RUNS] | vv field FILE KEY\n"
+		"       vv peer CASE... [--runs DIR] [--out FILE]\n"
 		"plan   prints a makefile fragment: one target per solver run (DIR/<case>/<variant>/run.json,\n"
 		"       default DIR out/runs; stamps of the resolved parameters in build/stamps) and one\n"
 		"       target verify-<case> per benchmark; writes the runs' costs in particle-steps to\n"
@@ -105,13 +106,17 @@ static void usage(FILE *f)
 		"       (make study-protocol): per run P_mech over the last 1.0, its se of 10 blocks and its\n"
 		"       drift into OUT/protocol.csv; the difference in combined sd into OUT/protocol.txt and\n"
 		"       to stdout.\n"
+		"peer   judges another code's runs (docs/foreign.md): each run folder DIR/<case>/s<k> brings\n"
+		"       run.json and snapshots; series.csv is derived from them by the solver's functions, then\n"
+		"       judged as judge does (the gate is not applied: nothing is recorded for another code).\n"
+		"       A folder of mpf's own (with its case.txt) is judged as it is, beside them.\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
 		"or input/output error.\n", VV_ERRBAR_FACTOR);
 }
 
 static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
 			  const struct vv_bench *b, const struct vv_checks *ck, const struct vv_gate *g,
-			  const struct vv_theory *th, const struct vv_table *paper)
+			  const struct vv_theory *th, const struct vv_table *paper, int peer)
 {
 	printf("vv judge: subset %s:", vc[0].subset);
 	for (int c = 0; c < nc; c++) {
@@ -146,6 +151,10 @@ static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs
 		if (!ck->c[i].pass)
 			printf("  FAIL %s = %.4g (%s %g): %s\n", ck->c[i].name, ck->c[i].value, ck->c[i].upper ? "<=" : ">=",
 			       ck->c[i].limit, ck->c[i].reason);
+	if (peer) {
+		printf("gate: %s\n", g->verdict);
+		return;
+	}
 	printf("gate: regression (%s) %s", g->regression_enforced ? "enforced" : "not enforced",
 	       g->regression_pass ? "PASS" : "FAIL");
 	for (int i = 0; i < g->nfail; i++)
@@ -336,9 +345,9 @@ int main(int argc, char **argv)
 		return vv_cost_main(argc, argv);
 	if (!strcmp(argv[1], "field"))
 		return vv_field_main(argc, argv);
-	int plan = !strcmp(argv[1], "plan");
-	if (!plan && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, row, coverage, methods, study, calibrate, states, variant, adopt, settling, protocol, progress, cost or field)\n", argv[1]);
+	int plan = !strcmp(argv[1], "plan"), peer = !strcmp(argv[1], "peer");
+	if (!plan && !peer && strcmp(argv[1], "judge")) {
+		fprintf(stderr, "vv: unknown command '%s' (plan, judge, peer, row, coverage, methods, study, calibrate, states, variant, adopt, settling, protocol, progress, cost or field)\n", argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";
@@ -423,6 +432,8 @@ int main(int argc, char **argv)
 			struct mpf_error e2 = { 0 };
 			if (vv_run_read(&runs[c][r], vc[c].t_end, &e2))
 				snprintf(runs[c][r].message, sizeof runs[c][r].message, "%.255s", e2.msg);
+			if (peer && vv_peer_derive(&vc[c], &runs[c][r], &err))
+				goto fail;
 		}
 		snprintf(b[c].name, sizeof b[c].name, "%s", vc[c].name);
 		snprintf(b[c].method, sizeof b[c].method, "%s", vc[c].method);
@@ -433,6 +444,8 @@ int main(int argc, char **argv)
 		if (vv_method_find(vc[c].method)->judge(&vc[c], runs[c], nruns[c], datadir, &b[c], &ck, &err) ||
 		    vv_check_case(&vc[c], runs[c], nruns[c], &b[c], datadir, &ck, &err))
 			goto fail;
+		if (peer)
+			vv_peer_report(&vc[c], runs[c], nruns[c], &b[c]);
 	}
 	/* Are the error bars right? Pooled over every benchmark (and radius), the
 	   realisations' scatter about their mean against their within-run errors: the
@@ -443,17 +456,21 @@ int main(int argc, char **argv)
 		double ratio = vv_errbar_pool(b, nc, &dof);
 		/* sd: sqrt(chi2 / dof) is known to about 1 / sqrt(2 dof) of itself */
 		double q = fmax(ratio, 1.0 / ratio);
-		vv_check_add(&ck, "all.error_bars", q, dof ? q / sqrt(2.0 * dof) : 0.0, VV_ERRBAR_FACTOR, 1,
-			     "pooled over %d degrees of freedom, the realisations scatter %.2f times what their "
-			     "within-run errors predict (1 when right; limit: a factor %g either way)",
-			     dof, ratio, VV_ERRBAR_FACTOR);
+		/* another code's single realisations have no scatter to hold their errors to */
+		if (!peer || dof)
+			vv_check_add(&ck, "all.error_bars", q, dof ? q / sqrt(2.0 * dof) : 0.0, VV_ERRBAR_FACTOR, 1,
+				     "pooled over %d degrees of freedom, the realisations scatter %.2f times what "
+				     "their within-run errors predict (1 when right; limit: a factor %g either way)",
+				     dof, ratio, VV_ERRBAR_FACTOR);
 	}
-	struct vv_gate g;
-	if (vv_gate_apply(gate, paper, subset, b, nc, &ck, &g, &err))
+	struct vv_gate g = { 0 };
+	if (peer)
+		snprintf(g.verdict, sizeof g.verdict, "not applied");
+	else if (vv_gate_apply(gate, paper, subset, b, nc, &ck, &g, &err))
 		goto fail;
 	/* the theory reference, from the first of [theory]'s benchmarks in this run */
 	struct vv_theory th = { 0 };
-	if (vv_word_in(vv_table_get(gate, "theory", "subsets"), subset)) {
+	if (!peer && vv_word_in(vv_table_get(gate, "theory", "subsets"), subset)) {
 		const char *tl = vv_table_get(gate, "theory", "benchmarks");
 		double ns = vv_table_num(gate, "theory", "starts");
 		for (int c = 0; c < nc && !th.computed; c++)
@@ -465,12 +482,13 @@ int main(int argc, char **argv)
 					fprintf(stderr, "vv: theory: %s\n", te.msg[0] ? te.msg : "gate.ini [theory] starts must be 2 to 64");
 			}
 	}
-	vv_gate_theory(gate, subset, b, nc, &th, &g);
+	if (!peer)
+		vv_gate_theory(gate, subset, b, nc, &th, &g);
 	if (vv_write_results(out, vc, nc, runs, nruns, b, &ck, &g, &th, paper, gate, &err)) {
 		fprintf(stderr, "vv: %s\n", err.msg);
 		goto done;
 	}
-	print_summary(vc, nc, runs, nruns, b, &ck, &g, &th, paper);
+	print_summary(vc, nc, runs, nruns, b, &ck, &g, &th, paper, peer);
 	if (record) {
 		FILE *f = fopen(record, "w");
 		if (!f || vv_gate_record(f, gate, subset, b, nc, &ck) || fclose(f)) {
