@@ -397,11 +397,20 @@ clean:
 #:   make peers            another code judged: PySPH's oscillating drop (installs python3-pysph) beside
 #:                         the suite's drop of its size, judged into out/peers/: about 15 min on 2 idle cores
 #:                         (44 min measured with the machine shared)
+#:   make format           clang-format (.clang-format) over the C sources, in place: seconds
+#:   make format-check     exit 1 where clang-format would change a C source: seconds
 #:   make clean            remove build/ and out/
 #: Variables: B=DIR and O=DIR (the build and output folders), RUN='LAUNCHER' (put before every
 #:   solver run, e.g. RUN='srun -n1 -c1 --exclusive'), CC (default gcc), CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS (added to
 #:   the build's own; CFLAGS replaces the default -O2), FUZZ_TIME, VV_SUBSET (full or ci),
 #:   PEERS_THREADS (make peers: the threads of each code, default 2).
+# --- formatting: the C sources by .clang-format (clang-format 14, Debian 12's) ---
+.PHONY: format format-check
+format:
+	@clang-format -i $$(git ls-files '*.c' '*.h')
+format-check:
+	@clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h') && echo "format: every C source as .clang-format says"
+
 .PHONY: help
 help:
 	@sed -n 's/^#: \{0,1\}//p' $(firstword $(MAKEFILE_LIST))

@@ -50,10 +50,13 @@ void output_discard(struct output_file *o)
 	}
 }
 
+/* a column list laid out by hand: clang-format 14 is not stable on it */
+/* clang-format off */
 #define SERIES_COLUMNS(X) \
 	X(t) X(ekin) X(ep) X(es) X(eg) X(dissipated) X(px) X(py) X(lz) X(rx) X(iters) \
 	X(rx_edge) X(ry_edge) X(xc) X(yc) X(vmax) X(dmin) X(p_int) X(p_layer) X(p_all) X(resid) \
 	X(pixx) X(piyy) X(pixy) X(pm_int) X(ry)
+/* clang-format on */
 
 void output_series_header(FILE *f)
 {
