@@ -28,7 +28,7 @@ int data_case_read(const char *path, struct data_case *dc, struct mpf_error *err
 			continue;
 		*eq = 0;
 		if (!case_given(&dc->c, line) || data_case_get(dc, line))
-			continue;   /* a default, or the second shape of a repeated key */
+			continue; /* a default, or the second shape of a repeated key */
 		snprintf(dc->key[dc->n], sizeof dc->key[0], "%s", line);
 		snprintf(dc->val[dc->n], sizeof dc->val[0], "%s", eq + 3);
 		dc->n++;

@@ -20,9 +20,9 @@
 
 /* --- series.csv (solver/output.c): a header of column names, then rows of numbers --- */
 struct data_series {
-	size_t n, ncol, cap;           /* rows, columns, allocated rows */
-	char (*name)[24];              /* column names, in file order */
-	double **col;                  /* col[c][row] */
+	size_t n, ncol, cap; /* rows, columns, allocated rows */
+	char (*name)[24];    /* column names, in file order */
+	double **col;        /* col[c][row] */
 };
 /* Strict: every cell a number (nan and inf included), as many as the header has. */
 int data_series_read(const char *path, struct data_series *s, struct mpf_error *err);
@@ -41,15 +41,15 @@ void data_series_free(struct data_series *s);
    study's settling.csv, "P_in_R..."): that cell holds the rest of the row, commas and
    all (such a table is read, not written). --- */
 struct data_text {
-	size_t n, ncol;                /* rows, columns */
-	char **name;                   /* column names */
-	char **cell;                   /* cell[row * ncol + column] */
-	char comment[256];             /* the first comment line without '#', "" if none */
+	size_t n, ncol;    /* rows, columns */
+	char **name;       /* column names */
+	char **cell;       /* cell[row * ncol + column] */
+	char comment[256]; /* the first comment line without '#', "" if none */
 };
 int data_text_read(const char *path, struct data_text *t, struct mpf_error *err);
 /* The comment line (if any), the header and the rows; a cell with a comma is an error. */
 int data_text_write(const char *path, const struct data_text *t, struct mpf_error *err);
-int data_text_col(const struct data_text *t, const char *name);   /* -1 if none */
+int data_text_col(const struct data_text *t, const char *name); /* -1 if none */
 /* The cell's text, "" for col < 0 or out of range; as a number, NaN if it is not one. */
 const char *data_text_get(const struct data_text *t, size_t row, int col);
 double data_text_num(const struct data_text *t, size_t row, int col);
@@ -59,14 +59,14 @@ void data_text_free(struct data_text *t);
    VERTICES, POINT_DATA with SCALARS (1 to 4 components, LOOKUP_TABLE) and VECTORS --- */
 #define DATA_SNAP_FIELDS 24
 struct data_snap {
-	double t;                      /* from the title line "... t=<t> step=<n> ...", NaN if none */
-	long step;                     /* -1 if none */
-	size_t n;                      /* points */
-	double *x, *y;                 /* positions (z is dropped: the solver is 2D) */
+	double t;      /* from the title line "... t=<t> step=<n> ...", NaN if none */
+	long step;     /* -1 if none */
+	size_t n;      /* points */
+	double *x, *y; /* positions (z is dropped: the solver is 2D) */
 	int nfield;
 	char fname[DATA_SNAP_FIELDS][32];
-	int ncomp[DATA_SNAP_FIELDS];   /* 1 for SCALARS, 3 for VECTORS */
-	double *f[DATA_SNAP_FIELDS];   /* f[k][i * ncomp + c] */
+	int ncomp[DATA_SNAP_FIELDS]; /* 1 for SCALARS, 3 for VECTORS */
+	double *f[DATA_SNAP_FIELDS]; /* f[k][i * ncomp + c] */
 };
 int data_snap_read(const char *path, struct data_snap *s, struct mpf_error *err);
 /* Write s as legacy VTK (POINTS at %.12g, VERTICES, each field as SCALARS or VECTORS at
@@ -86,20 +86,20 @@ void data_paths_free(char **paths, size_t n);
 /* --- run.json (solver/mpf.c): what ran, how it ended, how long it took. A key that
    is absent reads as "" / NaN / 0 (the caller decides); bad JSON is an error. --- */
 struct data_run {
-	char name[128], status[16];    /* status "ok" or "failed" */
+	char name[128], status[16]; /* status "ok" or "failed" */
 	char message[256];
-	char end[16];                  /* "t_end", or "settled" by end_watch; empty when absent */
-	double wall_s, t;              /* NaN when absent */
-	double t_settled;              /* start of the averaging window of a settled end (NaN) */
-	long particles, fluid, steps;  /* 0 when absent */
+	char end[16];                 /* "t_end", or "settled" by end_watch; empty when absent */
+	double wall_s, t;             /* NaN when absent */
+	double t_settled;             /* start of the averaging window of a settled end (NaN) */
+	long particles, fluid, steps; /* 0 when absent */
 };
 int data_run_read(const char *path, struct data_run *r, struct mpf_error *err);
 
 /* --- case files through the solver's one parser (solver/case.c) --- */
 #define DATA_CASE_KEYS 96
 struct data_case {
-	struct case_params c;          /* as case_parse reads it (case_finish is not applied) */
-	int n;                         /* the keys the file gives, as case_write renders them */
+	struct case_params c; /* as case_parse reads it (case_finish is not applied) */
+	int n;                /* the keys the file gives, as case_write renders them */
 	char key[DATA_CASE_KEYS][32], val[DATA_CASE_KEYS][160];
 };
 int data_case_read(const char *path, struct data_case *dc, struct mpf_error *err);

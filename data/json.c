@@ -11,7 +11,7 @@
 struct json_object *data_json_num(double v)
 {
 	if (!isfinite(v))
-		return NULL;   /* json-c writes a NULL member as null */
+		return NULL; /* json-c writes a NULL member as null */
 	/* %.10g, as every number of results.json has been written: the report reads them
 	   back, and ten digits keep its values stable against round-off in the last bits */
 	char b[32];
@@ -72,7 +72,7 @@ struct json_object *data_json_add_array(struct json_object *o, const char *key)
 int data_json_write(const char *path, struct json_object *o, struct mpf_error *err)
 {
 	const char *text = json_object_to_json_string_ext(o, JSON_C_TO_STRING_PRETTY | JSON_C_TO_STRING_SPACED |
-							  JSON_C_TO_STRING_NOSLASHESCAPE);
+								     JSON_C_TO_STRING_NOSLASHESCAPE);
 	if (!text)
 		return mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
 	/* atomic: a temporary file beside path, renamed when complete, so that
@@ -113,7 +113,7 @@ int data_json_read(const char *path, struct json_object **o, struct mpf_error *e
 	size_t end = json_tokener_get_parse_end(tk);
 	int st = MPF_OK;
 	if (je == json_tokener_continue)
-		je = json_tokener_error_parse_eof;   /* the text stopped inside a value */
+		je = json_tokener_error_parse_eof; /* the text stopped inside a value */
 	if (!v || je != json_tokener_success) {
 		long line = 1;
 		for (size_t i = 0; i < end && i < len; i++)

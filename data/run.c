@@ -8,8 +8,8 @@
 static double num(struct json_object *o, const char *key)
 {
 	struct json_object *v;
-	if (!json_object_object_get_ex(o, key, &v) || !(json_object_is_type(v, json_type_double) ||
-							  json_object_is_type(v, json_type_int)))
+	if (!json_object_object_get_ex(o, key, &v) ||
+	    !(json_object_is_type(v, json_type_double) || json_object_is_type(v, json_type_int)))
 		return NAN;
 	return json_object_get_double(v);
 }

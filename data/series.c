@@ -8,7 +8,7 @@
 
 static int add_column(struct data_series *s, const char *name)
 {
-	char (*nm)[24] = realloc(s->name, (s->ncol + 1) * sizeof *nm);
+	char(*nm)[24] = realloc(s->name, (s->ncol + 1) * sizeof *nm);
 	if (!nm)
 		return MPF_ENOMEM;
 	s->name = nm;
@@ -38,8 +38,7 @@ static int grow(struct data_series *s)
 
 /* One data row into row s->n. Strict: each cell is one number and the row has exactly
    ncol cells. Table mode: what is not a number is NaN, missing cells are NaN. */
-static int parse_row(struct data_series *s, char *p, int table, const char *path, long lineno,
-		     struct mpf_error *err)
+static int parse_row(struct data_series *s, char *p, int table, const char *path, long lineno, struct mpf_error *err)
 {
 	for (size_t c = 0; c < s->ncol; c++) {
 		char *end;
@@ -51,14 +50,14 @@ static int parse_row(struct data_series *s, char *p, int table, const char *path
 			continue;
 		}
 		if (end == p || (*end != ',' && *end != 0))
-			return mpf_fail(err, MPF_EIO, "%s:%ld: column %zu (%s) is not a number", path, lineno,
-					c + 1, s->name[c]);
+			return mpf_fail(err, MPF_EIO, "%s:%ld: column %zu (%s) is not a number", path, lineno, c + 1,
+					s->name[c]);
 		if (*end == 0 && c + 1 < s->ncol)
-			return mpf_fail(err, MPF_EIO, "%s:%ld: %zu values, the header has %zu columns", path,
-					lineno, c + 1, s->ncol);
+			return mpf_fail(err, MPF_EIO, "%s:%ld: %zu values, the header has %zu columns", path, lineno,
+					c + 1, s->ncol);
 		if (*end == ',' && c + 1 == s->ncol)
-			return mpf_fail(err, MPF_EIO, "%s:%ld: more values than the header's %zu columns", path,
-					lineno, s->ncol);
+			return mpf_fail(err, MPF_EIO, "%s:%ld: more values than the header's %zu columns", path, lineno,
+					s->ncol);
 		s->col[c][s->n] = v;
 		p = end + 1;
 	}
@@ -78,7 +77,7 @@ static int read_csv(const char *path, struct data_series *s, int table, struct m
 	long lineno = 0;
 	while (!st && getline(&line, &cap, f) >= 0) {
 		lineno++;
-		line[strcspn(line, "\r\n")] = 0;   /* a CRLF file reads as an LF one */
+		line[strcspn(line, "\r\n")] = 0; /* a CRLF file reads as an LF one */
 		if (table && (line[0] == '#' || line[0] == 0))
 			continue;
 		if (!header) {

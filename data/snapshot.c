@@ -15,7 +15,7 @@
 struct lex {
 	const char *path;
 	char *buf, *p;
-	long line;                     /* line of the next character */
+	long line; /* line of the next character */
 	struct mpf_error *err;
 };
 
@@ -76,12 +76,11 @@ static int numbers(struct lex *L, double *dst, size_t n, int finite, const char 
 		long line;
 		char *t = tok(L, &line), *end;
 		if (!t)
-			return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: end of file after %zu of %zu values",
-					L->path, L->line, sect, i, n);
+			return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: end of file after %zu of %zu values", L->path,
+					L->line, sect, i, n);
 		double v = strtod(t, &end);
 		if (end == t || *end)
-			return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: '%.40s' is not a number", L->path, line,
-					sect, t);
+			return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: '%.40s' is not a number", L->path, line, sect, t);
 		if (finite && !isfinite(v))
 			return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: a coordinate is %s", L->path, line, sect, t);
 		if (dst)
@@ -148,8 +147,8 @@ static int cells(struct lex *L, const char *kw, long npts)
 			return MPF_EIO;
 		k = strtol(t, &end, 10);
 		if (end == t || *end || k < 0 || k > size - used - 1)
-			return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: bad cell size '%.40s' (cell %ld)", L->path,
-					line, kw, t, c + 1);
+			return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: bad cell size '%.40s' (cell %ld)", L->path, line,
+					kw, t, c + 1);
 		for (long j = 0; j < k; j++) {
 			if (!(t = need(L, "a point index", &line)))
 				return MPF_EIO;
@@ -161,8 +160,8 @@ static int cells(struct lex *L, const char *kw, long npts)
 		used += k + 1;
 	}
 	if (used != size)
-		return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: the cells have %ld entries, the header says %ld",
-				L->path, L->line, kw, used, size);
+		return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s: the cells have %ld entries, the header says %ld", L->path,
+				L->line, kw, used, size);
 	return MPF_OK;
 }
 
@@ -232,8 +231,8 @@ static int parse(struct lex *L, struct data_snap *s)
 			if (count(L, "a number of points", MAXPOINTS, &n))
 				return MPF_EIO;
 			if (n != npts)
-				return mpf_fail(L->err, MPF_EIO, "%s:%ld: POINT_DATA %ld, but %ld POINTS", L->path, line,
-						n, npts);
+				return mpf_fail(L->err, MPF_EIO, "%s:%ld: POINT_DATA %ld, but %ld POINTS", L->path,
+						line, n, npts);
 			pointdata = 1;
 		} else if (strcmp(t, "SCALARS") == 0 || strcmp(t, "VECTORS") == 0) {
 			if (!pointdata)
@@ -241,8 +240,10 @@ static int parse(struct lex *L, struct data_snap *s)
 			if (field(L, s, t[0] == 'S' ? "SCALARS" : "VECTORS", line))
 				return MPF_EIO;
 		} else
-			return mpf_fail(L->err, MPF_EIO, "%s:%ld: unexpected '%.40s' (not a keyword of the "
-					"snapshots, or too many values in the section before)", L->path, line, t);
+			return mpf_fail(L->err, MPF_EIO,
+					"%s:%ld: unexpected '%.40s' (not a keyword of the "
+					"snapshots, or too many values in the section before)",
+					L->path, line, t);
 	}
 	if (npts <= 0)
 		return mpf_fail(L->err, MPF_EIO, "%s:%ld: %s", L->path, L->line,

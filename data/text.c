@@ -59,7 +59,7 @@ int data_text_read(const char *path, struct data_text *t, struct mpf_error *err)
 		lineno++;
 		line[strcspn(line, "\r\n")] = 0;
 		if (line[0] == '#') {
-			if (!t->comment[0]) {   /* the first comment line is kept (e.g. "synthetic") */
+			if (!t->comment[0]) { /* the first comment line is kept (e.g. "synthetic") */
 				const char *c = line + 1;
 				c += strspn(c, " \t");
 				snprintf(t->comment, sizeof t->comment, "%s", c);
@@ -77,7 +77,8 @@ int data_text_read(const char *path, struct data_text *t, struct mpf_error *err)
 			size_t k = split(line, hc, strlen(line) + 1);
 			for (size_t c = 0; c < k && !st; c++) {
 				if (!hc[c][0])
-					st = mpf_fail(err, MPF_EIO, "%s:%ld: column %zu has no name", path, lineno, c + 1);
+					st = mpf_fail(err, MPF_EIO, "%s:%ld: column %zu has no name", path, lineno,
+						      c + 1);
 				else if (push(&t->name, &t->ncol, &ncap, hc[c]))
 					st = mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
 			}
@@ -97,7 +98,7 @@ int data_text_read(const char *path, struct data_text *t, struct mpf_error *err)
 			break;
 		}
 		size_t ncell = t->n * t->ncol;
-		for (size_t c = 0; c < t->ncol && !st; c++)  /* a short row is padded with "" */
+		for (size_t c = 0; c < t->ncol && !st; c++) /* a short row is padded with "" */
 			if (push(&t->cell, &ncell, &ccap, c < k ? cells[c] : ""))
 				st = mpf_fail(err, MPF_ENOMEM, "%s: out of memory", path);
 		t->n++;

@@ -14,9 +14,9 @@
 /* The paper's values (seed section 3: sigma from Eq. (12), Eq. (13), Eq. (14); the film
    is not in the paper) and the reproduction band of the brief (reference/paper.ini);
    results.json's own values win where it has them. */
-const char *const BENCH[NBENCH] = {"droplet_oscillation", "capillary_pressure", "capillary_rise", "film"};
-const char *const BENCH_TITLE[NBENCH] = {"Droplet oscillation (Eq.~(12))", "Capillary pressure (Eq.~(13))",
-					 "Capillary rise (Eq.~(14))", "Flat film (surface stress)"};
+const char *const BENCH[NBENCH] = { "droplet_oscillation", "capillary_pressure", "capillary_rise", "film" };
+const char *const BENCH_TITLE[NBENCH] = { "Droplet oscillation (Eq.~(12))", "Capillary pressure (Eq.~(13))",
+					  "Capillary rise (Eq.~(14))", "Flat film (surface stress)" };
 
 /* results.json's verdict on benchmark b against the paper's band (vv judge): 1 inside,
    0 outside, -1 no sigma */
@@ -168,7 +168,7 @@ int said(int st, const struct mpf_error *err)
 /* series.csv (strict), the judge's tables (comments, text as NaN): 0 if it has rows */
 int load_series(const char *path, struct data_series *s)
 {
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (said(data_series_read(path, s, &err), &err))
 		return -1;
 	return s->n > 0 ? 0 : (data_series_free(s), -1);
@@ -176,7 +176,7 @@ int load_series(const char *path, struct data_series *s)
 
 int load_table(const char *path, struct data_series *s)
 {
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (said(data_table_read(path, s, &err), &err))
 		return -1;
 	return s->n > 0 ? 0 : (data_series_free(s), -1);
@@ -184,14 +184,14 @@ int load_table(const char *path, struct data_series *s)
 
 int load_snap(const char *path, struct data_snap *s)
 {
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	return said(data_snap_read(path, s, &err), &err);
 }
 
 /* table1.ini and case.txt through the solver's case parser */
 int load_case(const char *path, struct data_case *dc)
 {
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	return said(data_case_read(path, dc, &err), &err);
 }
 
@@ -215,10 +215,10 @@ struct json_object *check(const struct ctx *c, const char *name)
 void press_measures(const struct ctx *c, struct press_fit *mech, struct press_fit *eq6)
 {
 	struct json_object *p = bench(c, B_PRESS);
-	*mech = (struct press_fit){jnum(jkey(p, "sigma")), jnum(jkey(p, "sigma_err")), jnum(jkey(p, "intercept")),
-				   jnum(jkey(p, "intercept_err"))};
-	*eq6 = (struct press_fit){jnum(jkey(p, "sigma_eq6")), jnum(jkey(p, "sigma_eq6_err")),
-				  jnum(jkey(p, "intercept_eq6")), jnum(jkey(p, "intercept_eq6_err"))};
+	*mech = (struct press_fit){ jnum(jkey(p, "sigma")), jnum(jkey(p, "sigma_err")), jnum(jkey(p, "intercept")),
+				    jnum(jkey(p, "intercept_err")) };
+	*eq6 = (struct press_fit){ jnum(jkey(p, "sigma_eq6")), jnum(jkey(p, "sigma_eq6_err")),
+				   jnum(jkey(p, "intercept_eq6")), jnum(jkey(p, "intercept_eq6_err")) };
 }
 
 double density(const struct ctx *c)

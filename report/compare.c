@@ -88,7 +88,8 @@ void say_pressure(FILE *f, const struct ctx *c)
 	else
 		fputs("Why Eq.~(6) reads high: ", f);
 	fputs("in the disordered bulk of a relaxed drop the many-body force does not vanish, and Eq.~(6) omits "
-	      "the tension it carries (reproduction study)", f);
+	      "the tension it carries (reproduction study)",
+	      f);
 }
 
 void say_rise(FILE *f, const struct ctx *c)
@@ -142,7 +143,8 @@ static void film_item(FILE *f, const struct ctx *c)
 	struct press_fit m, e;
 	press_measures(c, &m, &e);
 	fputs("\\item \\textbf{Flat film} (no paper value): surface stress "
-	      "$\\int (p_{yy} - p_{xx})\\,dA / (2 L_x) = $ ", f);
+	      "$\\int (p_{yy} - p_{xx})\\,dA / (2 L_x) = $ ",
+	      f);
 	tex_pm(f, s, c->sigma_err[B_FILM], 4);
 	fputs("~N/m against the surface energy $(E_s + E_P)/(2 L_x) = $ ", f);
 	double Ee = jnum(jkey(o, "sigma_energy_err"));
@@ -162,9 +164,11 @@ static void film_item(FILE *f, const struct ctx *c)
 	}
 	fputs(". A liquid's surface has stress equal to energy. Here the energy route agrees across geometries "
 	      "while the stress depends on how many particles each face froze with "
-	      "(Fig.~\\ref{fig:film-history}): the stress-route $\\sigma$s are not one material constant", f);
+	      "(Fig.~\\ref{fig:film-history}): the stress-route $\\sigma$s are not one material constant",
+	      f);
 	if (isfinite(s) && isfinite(m.sigma) && s > 0)
-		fprintf(f, "; the capillary pressure's mechanical $\\sigma$ is %.2f times the film stress", m.sigma / s);
+		fprintf(f, "; the capillary pressure's mechanical $\\sigma$ is %.2f times the film stress",
+			m.sigma / s);
 	fputs(".\n", f);
 }
 
@@ -195,8 +199,11 @@ static void consistency(FILE *f, const struct ctx *c)
 	if (measured == 0)
 		src = "not measured in this subset";
 	macro_text(f, "ConsistState", measured == 0 ? "none" : state(pass));
-	macro_text(f, "ConsistVerdict", measured == 0 ? "NOT MEASURED in this subset"
-				: pass == 1 ? "PASS" : pass == 0 ? "FAIL" : "NO VERDICT");
+	macro_text(f, "ConsistVerdict",
+		   measured == 0 ? "NOT MEASURED in this subset"
+		   : pass == 1   ? "PASS"
+		   : pass == 0   ? "FAIL"
+				 : "NO VERDICT");
 	macro_text(f, "ConsistEnforced", enf == 1 ? "enforced" : enf == 0 ? "not enforced" : "enforcement not stated");
 	macro_num(f, "ConsistRatio", ratio, 3);
 	macro_num(f, "ConsistLimit", limit, 3);
@@ -282,10 +289,10 @@ static void coverage(FILE *f, const struct ctx *c)
 	struct data_text t = { 0 };
 	struct mpf_error e = { 0 };
 	int have = exists(p) && !data_text_read(p, &t, &e);
-	int ce = data_text_col(&t, "estimate"), cm = data_text_col(&t, "mean"), cs = data_text_col(&t, "sd_between_sets"),
-	    cr = data_text_col(&t, "rms_reported_error"), cq = data_text_col(&t, "ratio"), cg = data_text_col(&t, "sets"),
-	    cl = data_text_col(&t, "limit"), c5 = data_text_col(&t, "ratio_p5_if_right"),
-	    c95 = data_text_col(&t, "ratio_p95_if_right");
+	int ce = data_text_col(&t, "estimate"), cm = data_text_col(&t, "mean"),
+	    cs = data_text_col(&t, "sd_between_sets"), cr = data_text_col(&t, "rms_reported_error"),
+	    cq = data_text_col(&t, "ratio"), cg = data_text_col(&t, "sets"), cl = data_text_col(&t, "limit"),
+	    c5 = data_text_col(&t, "ratio_p5_if_right"), c95 = data_text_col(&t, "ratio_p95_if_right");
 	have = have && ce >= 0 && cq >= 0 && t.n;
 	/* the pooled row (t.n if none) and its verdict */
 	size_t pooled = 0;
@@ -303,7 +310,8 @@ static void coverage(FILE *f, const struct ctx *c)
 		fputs(").", f);
 	} else {
 		fputs("\\par\\begin{tabular}{@{}lrrrrr@{}}\\toprule estimate & mean & sd between sets & rms error reported & "
-		      "ratio & right errors: 90\\,\\% \\\\\\midrule\n", f);
+		      "ratio & right errors: 90\\,\\% \\\\\\midrule\n",
+		      f);
 		for (size_t i = 0; i < t.n; i++) {
 			if (i == pooled)
 				continue;
@@ -335,10 +343,13 @@ static void coverage(FILE *f, const struct ctx *c)
 		}
 		/* the estimates whose ratio alone lies outside the range right errors give */
 		for (int side = 0; side < 2; side++) {
-			fputs(side ? " Above the 95th percentile (errors too small): " : " Below the 5th percentile (errors larger than the scatter): ", f);
+			fputs(side ? " Above the 95th percentile (errors too small): "
+				   : " Below the 5th percentile (errors larger than the scatter): ",
+			      f);
 			int n = 0;
 			for (size_t i = 0; i < t.n; i++) {
-				double qi = data_text_num(&t, i, cq), lo = data_text_num(&t, i, c5), hi = data_text_num(&t, i, c95);
+				double qi = data_text_num(&t, i, cq), lo = data_text_num(&t, i, c5),
+				       hi = data_text_num(&t, i, c95);
 				if (i == pooled || !(side ? qi > hi : qi < lo))
 					continue;
 				fputs(n++ ? ", " : "", f);
@@ -361,9 +372,10 @@ static void coverage(FILE *f, const struct ctx *c)
 		tex_num(f, q, 2);
 		fputs(" times the errors they report (limit: a factor ", f);
 		tex_num(f, lim, 2);
-		fprintf(f, " either way), %s.", pass ? "\\textcolor{okgreen}{pass}"
-					     : q < 1 ? "\\textcolor{red}{fail}: errors larger than the scatter"
-						     : "\\textcolor{red}{fail}: errors smaller than the scatter");
+		fprintf(f, " either way), %s.",
+			pass    ? "\\textcolor{okgreen}{pass}"
+			: q < 1 ? "\\textcolor{red}{fail}: errors larger than the scatter"
+				: "\\textcolor{red}{fail}: errors smaller than the scatter");
 	}
 	macro_end(f);
 	data_text_free(&t);

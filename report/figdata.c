@@ -57,7 +57,7 @@ void write_plot_data(struct ctx *c)
 	judge_data(c->out, BENCH[0], "_rx.csv", csv, sizeof csv);
 	FILE *f = open_out(c->data, "droplet_fit.csv");
 	if (f) {
-		fputs("t,fit\n", f);  /* t [s], fitted x radius [m]; comma-separated like series.csv */
+		fputs("t,fit\n", f); /* t [s], fitted x radius [m]; comma-separated like series.csv */
 		struct data_series s;
 		if (isfinite(fc) && isfinite(fA) && isfinite(fg) && isfinite(fw) && isfinite(fphi) && isfinite(t0) &&
 		    isfinite(t1) && t1 > t0) {
@@ -80,7 +80,8 @@ void write_plot_data(struct ctx *c)
 			if (t && y)
 				crest = first_crest(t, y, (int)s.n);
 			if (have_fit)
-				sfmt(c->fit_source, sizeof c->fit_source, "the judge's fitted curve (%s)", csv + strlen(c->out) + 1);
+				sfmt(c->fit_source, sizeof c->fit_source, "the judge's fitted curve (%s)",
+				     csv + strlen(c->out) + 1);
 			data_series_free(&s);
 		}
 		fclose(f);
@@ -124,7 +125,8 @@ void write_plot_data(struct ctx *c)
 		struct press_fit m, e6;
 		press_measures(c, &m, &e6);
 		fputs("# written by report-values from results.json: the Young-Laplace fits of the\n"
-		      "# mechanical pressure (the measure of record) and of Eq. (6)\n", f);
+		      "# mechanical pressure (the measure of record) and of Eq. (6)\n",
+		      f);
 		fprintf(f, "npts = %d\n", npts);
 		gp_num(f, "sigma_mech", m.sigma);
 		gp_num(f, "intercept_mech", m.intercept);
@@ -135,7 +137,8 @@ void write_plot_data(struct ctx *c)
 	}
 	/* Fig. 8: the circles of the judge's last fit of the first realisation
 	   (data/capillary_rise_menisci.csv: run,t,h1,h2,r1,r2,xc1,yc1,xc2,yc2,...) */
-	double cx[3] = {NAN, NAN, NAN}, cy[3] = {NAN, NAN, NAN}, cr[3] = {NAN, NAN, NAN}, ch[3] = {NAN, NAN, NAN};
+	double cx[3] = { NAN, NAN, NAN }, cy[3] = { NAN, NAN, NAN }, cr[3] = { NAN, NAN, NAN },
+	       ch[3] = { NAN, NAN, NAN };
 	judge_data(c->out, BENCH[2], "_menisci.csv", csv, sizeof csv);
 	struct data_series m;
 	if (load_table(csv, &m) == 0) {
@@ -145,8 +148,10 @@ void write_plot_data(struct ctx *c)
 		int last = 0;
 		while (t && (size_t)last + 1 < m.n && t[last + 1] > t[last])
 			last++;
-		static const char *const col[4][3] = {{"xc1", "xc2"}, {"yc1", "yc2"}, {"r1", "r2"}, {"h1", "h2"}};
-		double *dst[4] = {cx, cy, cr, ch};
+		static const char *const col[4][3] = {
+			{ "xc1", "xc2" }, { "yc1", "yc2" }, { "r1", "r2" }, { "h1", "h2" }
+		};
+		double *dst[4] = { cx, cy, cr, ch };
 		for (int a = 0; a < 4; a++)
 			for (int k = 1; k <= 2; k++) {
 				const double *v = data_series_col(&m, col[a][k - 1]);

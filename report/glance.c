@@ -20,12 +20,12 @@
 static const struct {
 	const char *key, *title;
 } TITLES[] = {
-	{"droplet_oscillation.sigma", "droplet oscillation: period, Eq. (12)"},
-	{"capillary_pressure.sigma", "capillary pressure: mechanical interior pressure against 1/R, Eq. (13)"},
-	{"capillary_rise.sigma", "capillary rise: fitted menisci, Eq. (14)"},
-	{"film.sigma", "flat film: surface stress (not in the paper)"},
-	{"capillary_pressure.sigma_energy", "capillary pressure: surface energy per length at 1/R = 0"},
-	{"film.sigma_energy", "flat film: surface energy per length"},
+	{ "droplet_oscillation.sigma", "droplet oscillation: period, Eq. (12)" },
+	{ "capillary_pressure.sigma", "capillary pressure: mechanical interior pressure against 1/R, Eq. (13)" },
+	{ "capillary_rise.sigma", "capillary rise: fitted menisci, Eq. (14)" },
+	{ "film.sigma", "flat film: surface stress (not in the paper)" },
+	{ "capillary_pressure.sigma_energy", "capillary pressure: surface energy per length at 1/R = 0" },
+	{ "film.sigma_energy", "flat film: surface energy per length" },
 };
 
 static const char *title(const char *key)
@@ -58,7 +58,7 @@ static int bench_names(const struct vv_table *gate, char names[][64])
 	for (char *w = strtok(buf, " \t"); w; w = strtok(NULL, " \t")) {
 		char key[96];
 		sfmt(key, sizeof key, "%s.sigma", w);
-		(void)key;   /* the paper's benchmarks are rows whether recorded or not */
+		(void)key; /* the paper's benchmarks are rows whether recorded or not */
 		n = add_name(names, n, w, strlen(w));
 	}
 	for (int e = 0; e < gate->n; e++) {
@@ -72,8 +72,8 @@ static int bench_names(const struct vv_table *gate, char names[][64])
 
 /* The gate applied to one subset's recorded sigmas (no checks): its reproduction verdict
    and consistency ratio. Returns 0, or -1 with err set. */
-static int subset_gate(const struct vv_table *gate, const struct vv_table *paper, const char *subset,
-		       char names[][64], int nb, struct vv_gate *g, struct mpf_error *err)
+static int subset_gate(const struct vv_table *gate, const struct vv_table *paper, const char *subset, char names[][64],
+		       int nb, struct vv_gate *g, struct mpf_error *err)
 {
 	struct vv_bench b[GLANCE_MAX];
 	char sec[32];
@@ -91,7 +91,7 @@ static int subset_gate(const struct vv_table *gate, const struct vv_table *paper
 			return -1;
 		}
 	}
-	struct vv_checks none = {0};
+	struct vv_checks none = { 0 };
 	int st = vv_gate_apply(gate, paper, subset, b, nb, &none, g, err);
 	for (int i = 0; i < nb; i++)
 		vv_bench_free(&b[i]);
@@ -112,8 +112,8 @@ int write_glance(FILE *f, const char *gate_path, const char *paper_path)
 {
 	static struct vv_table gate, paper;
 	static struct vv_gate g[2];
-	static const char *const SUBSET[2] = {"ci", "full"}, *const SUBSET_TITLE[2] = {"CI subset", "full verify"};
-	struct mpf_error err = {0};
+	static const char *const SUBSET[2] = { "ci", "full" }, *const SUBSET_TITLE[2] = { "CI subset", "full verify" };
+	struct mpf_error err = { 0 };
 	if (vv_table_load(&gate, gate_path, &err) || vv_table_load(&paper, paper_path, &err)) {
 		fprintf(stderr, "report-values --glance: %s\n", err.msg);
 		return 1;
@@ -127,7 +127,7 @@ int write_glance(FILE *f, const char *gate_path, const char *paper_path)
 		}
 
 	fprintf(f, "<!-- made by `make readme` from reference/gate.ini (the recorded values) and "
-		"reference/paper.ini: do not edit by hand -->\n");
+		   "reference/paper.ini: do not edit by hand -->\n");
 	double lo = vv_table_num(&paper, "band", "sigma_min"), hi = vv_table_num(&paper, "band", "sigma_max");
 	double ratio = vv_table_num(&paper, "band", "max_over_min");
 	if (strcmp(g[0].verdict, g[1].verdict) == 0)
@@ -135,8 +135,10 @@ int write_glance(FILE *f, const char *gate_path, const char *paper_path)
 	else
 		fprintf(f, "**Reproduction: %s** in the CI subset, **%s** in the full verify", g[0].verdict,
 			g[1].verdict);
-	fprintf(f, " (the test: the sigma of each of the paper's benchmarks within %g to %g N/m, and their "
-		"max/min at most %g).\n", lo, hi, ratio);
+	fprintf(f,
+		" (the test: the sigma of each of the paper's benchmarks within %g to %g N/m, and their "
+		"max/min at most %g).\n",
+		lo, hi, ratio);
 	const char *clist = vv_table_get(&gate, "consistency", "benchmarks");
 	int nc = 0;
 	char buf[256];
@@ -158,7 +160,7 @@ int write_glance(FILE *f, const char *gate_path, const char *paper_path)
 	fprintf(f, "| estimate of sigma | %s | %s | paper |\n|---|---|---|---|\n", SUBSET_TITLE[0], SUBSET_TITLE[1]);
 	/* the stress routes first, then the energy routes; 3 significant digits for the
 	   first (their standard errors are 1% to 15%), 4 for the second (0.3% to 0.9%) */
-	static const char *const ROUTE[2] = {"sigma", "sigma_energy"};
+	static const char *const ROUTE[2] = { "sigma", "sigma_energy" };
 	for (int r = 0; r < 2; r++)
 		for (int i = 0; i < nb; i++) {
 			char key[96];

@@ -17,14 +17,23 @@ void tex_text(FILE *f, const char *s)
 		unsigned cp;
 		const char *tex;
 	} map[] = {
-		{0x3c3, "$\\sigma$"}, {0x3ba, "$\\kappa$"}, {0x3bb, "$\\lambda$"}, {0x3bc, "$\\mu$"},
-		{0x3b3, "$\\gamma$"}, {0x3c9, "$\\omega$"}, {0x3c6, "$\\phi$"}, {0x3c0, "$\\pi$"},
-		{0x3c1, "$\\rho$"}, {0x3b5, "$\\varepsilon$"}, {0x3c4, "$\\tau$"}, {0x394, "$\\Delta$"},
-		{0x2264, "$\\le$"}, {0x2265, "$\\ge$"}, {0xb1, "$\\pm$"}, {0xd7, "$\\times$"},
-		{0x2212, "$-$"}, {0x2013, "--"}, {0x2014, "---"}, {0x2026, "\\ldots{}"}, {0xb0, "$^\\circ$"},
-		{0xb2, "$^2$"}, {0xb3, "$^3$"}, {0xb7, "$\\cdot$"}, {0x2248, "$\\approx$"},
-		{0x2260, "$\\ne$"}, {0x2192, "$\\to$"}, {0x221e, "$\\infty$"}, {0x2018, "`"}, {0x2019, "'"},
-		{0x201c, "``"}, {0x201d, "''"}, {0x2032, "$'$"},
+		{ 0x3c3, "$\\sigma$" },   { 0x3ba, "$\\kappa$" },
+		{ 0x3bb, "$\\lambda$" },  { 0x3bc, "$\\mu$" },
+		{ 0x3b3, "$\\gamma$" },   { 0x3c9, "$\\omega$" },
+		{ 0x3c6, "$\\phi$" },     { 0x3c0, "$\\pi$" },
+		{ 0x3c1, "$\\rho$" },     { 0x3b5, "$\\varepsilon$" },
+		{ 0x3c4, "$\\tau$" },     { 0x394, "$\\Delta$" },
+		{ 0x2264, "$\\le$" },     { 0x2265, "$\\ge$" },
+		{ 0xb1, "$\\pm$" },       { 0xd7, "$\\times$" },
+		{ 0x2212, "$-$" },        { 0x2013, "--" },
+		{ 0x2014, "---" },        { 0x2026, "\\ldots{}" },
+		{ 0xb0, "$^\\circ$" },    { 0xb2, "$^2$" },
+		{ 0xb3, "$^3$" },         { 0xb7, "$\\cdot$" },
+		{ 0x2248, "$\\approx$" }, { 0x2260, "$\\ne$" },
+		{ 0x2192, "$\\to$" },     { 0x221e, "$\\infty$" },
+		{ 0x2018, "`" },          { 0x2019, "'" },
+		{ 0x201c, "``" },         { 0x201d, "''" },
+		{ 0x2032, "$'$" },
 	};
 	if (!s) {
 		fputs("n/a", f);
@@ -50,9 +59,12 @@ void tex_text(FILE *f, const char *s)
 		}
 		switch (c) {
 		case '\\': fputs("\\textbackslash{}", f); break;
-		case '{': case '}': case '$': case '&': case '#': case '%':
-			fprintf(f, "\\%c", c);
-			break;
+		case '{':
+		case '}':
+		case '$':
+		case '&':
+		case '#':
+		case '%': fprintf(f, "\\%c", c); break;
 		case '_': fputs("\\_\\allowbreak{}", f); break;
 		case '^': fputs("\\textasciicircum{}", f); break;
 		case '~': fputs("\\textasciitilde{}", f); break;
@@ -62,7 +74,9 @@ void tex_text(FILE *f, const char *s)
 		case '"': fputs("\\textquotedbl{}", f); break;
 		case '/': fputs("/\\allowbreak{}", f); break;
 		case '=': fputs("=\\allowbreak{}", f); break;
-		case '\n': case '\r': case '\t': fputc(' ', f); break;
+		case '\n':
+		case '\r':
+		case '\t': fputc(' ', f); break;
 		default:
 			if (c >= 0x20)
 				fputc((int)c, f);
@@ -154,7 +168,8 @@ void tex_json(FILE *f, struct json_object *o)
 	case json_type_object: {
 		int first = 1;
 		fputc('(', f);
-		json_object_object_foreach(o, k, v) {
+		json_object_object_foreach(o, k, v)
+		{
 			fputs(first ? "" : "; ", f);
 			first = 0;
 			tex_text(f, k);

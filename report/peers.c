@@ -103,7 +103,8 @@ static void write_csv(const char *dir, const struct peer *p, int n, double sigma
 		return;
 	fputs("# make peers: each code's drop and its judgement and cost (report/peers.c)\n"
 	      "code,particles,fluid,threads,steps,t,wall_s,us_per_particle_step,period,period_err,periods,"
-	      "wall_per_period,sigma,sigma_err,sigma_input\n", f);
+	      "wall_per_period,sigma,sigma_err,sigma_input\n",
+	      f);
 	for (int i = 0; i < n; i++)
 		fprintf(f, "%s,%.0f,%.0f,%g,%.0f,%.6g,%.6g,%.4g,%.6g,%.3g,%.4g,%.4g,%.6g,%.3g,%.6g\n", p[i].label,
 			p[i].particles, p[i].fluid, p[i].threads, p[i].steps, p[i].t, p[i].wall, us_per_step(&p[i]),
@@ -130,7 +131,8 @@ void write_peers(struct ctx *c)
 		tex_text(f, path);
 		fputs("}. \\texttt{make peers} installs PySPH (Debian's \\texttt{python3-pysph}), runs its "
 		      "bundled oscillating drop and the suite's drop of the same size, and judges PySPH's "
-		      "run with the oscillation benchmark (\\texttt{docs/foreign.md}).\n", f);
+		      "run with the oscillation benchmark (\\texttt{docs/foreign.md}).\n",
+		      f);
 		fclose(f);
 		return;
 	}
@@ -146,16 +148,19 @@ void write_peers(struct ctx *c)
 	jnums(jpath(o, "subset_detail.pysph_drop.fit_window"), win, 2);
 	write_csv(dir, p, 2, sin);
 	fputs("The harness judges another code's runs with the judge of its own "
-	      "(\\texttt{docs/foreign.md}): ", f);
+	      "(\\texttt{docs/foreign.md}): ",
+	      f);
 	tex_text(f, p[0].code[0] ? p[0].code : "PySPH");
 	fputs("'s bundled oscillating drop (\\texttt{pysph/\\allowbreak{}examples/\\allowbreak{}surface\\_tension/"
-	      "\\allowbreak{}oscillating\\_rod.py}, scheme \\texttt{morris}), ", f);
+	      "\\allowbreak{}oscillating\\_rod.py}, scheme \\texttt{morris}), ",
+	      f);
 	tex_num(f, p[0].particles, 6);
 	fputs(" particles of which ", f);
 	tex_num(f, p[0].fluid, 6);
 	fputs(" in the drop, in a fluid of the same density, converted by \\texttt{peers/\\allowbreak{}"
 	      "pysph\\_adapter.py} (PySPH's own reader) and judged by \\texttt{vv peer} with the oscillation "
-	      "benchmark's damped-sinusoid fit of the drop's $x$ radius over $t \\in [", f);
+	      "benchmark's damped-sinusoid fit of the drop's $x$ radius over $t \\in [",
+	      f);
 	tex_in_math(f, "%g", win[0]);
 	fputs(", ", f);
 	tex_in_math(f, "%g", win[1]);
@@ -179,17 +184,20 @@ void write_peers(struct ctx *c)
 	}
 	fputs(". The energy route is not applicable: it needs the suite's potential.\n\n", f);
 	fputs("\\begin{center}\\small\\begin{tabular}{lrrrrrrrr}\n\\hline\ncode & particles (drop) & threads & steps & "
-	      "wall [s] & $\\mu$s per particle-step & period [s] & periods & wall per period [s] \\\\\n\\hline\n", f);
+	      "wall [s] & $\\mu$s per particle-step & period [s] & periods & wall per period [s] \\\\\n\\hline\n",
+	      f);
 	row(f, &p[0]);
 	if (p[1].have)
 		row(f, &p[1]);
 	fputs("\\hline\n\\end{tabular}\\end{center}\n", f);
 	if (p[1].have) {
 		fputs("Measured side by side in one \\texttt{make peers} run (one after the other, on a shared "
-		      "machine: the times are indicative), each on ", f);
+		      "machine: the times are indicative), each on ",
+		      f);
 		tex_num(f, p[0].threads, 2);
 		fputs(" thread(s), the suite's drop (\\texttt{peers/\\allowbreak{}suite\\_drop.ini}: the "
-		      "benchmark's scene at $R = 24\\,l_0$, free) costs ", f);
+		      "benchmark's scene at $R = 24\\,l_0$, free) costs ",
+		      f);
 		tex_num(f, wall_per_period(&p[1]), 3);
 		fputs("~s of wall time per period of its drop, PySPH ", f);
 		tex_num(f, wall_per_period(&p[0]), 3);
@@ -202,7 +210,8 @@ void write_peers(struct ctx *c)
 		fputs(" times the particles (the fluid around its drop, and the walls).\n", f);
 	} else {
 		fputs("\\textcolor{red}{The suite's drop of the same size is missing} (\\texttt{suite\\_drop} in "
-		      "\\texttt{results.json}): no cost comparison.\n", f);
+		      "\\texttt{results.json}): no cost comparison.\n",
+		      f);
 	}
 	json_object_put(o);
 	fclose(f);

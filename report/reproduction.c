@@ -35,8 +35,9 @@ static const char *g(const struct data_text *t, const char *v, const char *col, 
 static const char *ran(const struct data_text *t, const char *v)
 {
 	long r = row_of(t, v);
-	return r < 0 ? "not run" : strcmp(data_text_get(t, (size_t)r, data_text_col(t, "state")), "fails") ? "runs"
-													      : "fails";
+	return r < 0                                                                     ? "not run"
+	       : strcmp(data_text_get(t, (size_t)r, data_text_col(t, "state")), "fails") ? "runs"
+											 : "fails";
 }
 
 /* The table: a row per variant, its cells as study.csv has them, the budget verdict of vv adopt. */
@@ -53,14 +54,14 @@ static void table(FILE *f, const struct data_text *t)
 	      "variant & \\multicolumn{2}{c}{film} & \\multicolumn{3}{c}{drop $P R$} & budget & dmin & rise\\\\\n"
 	      " & energy & stress & Eq.~(6) & virial & layer & ok & & \\\\\\midrule\n",
 	      f);
-	static const char *const cols[] = { "film_energy", "film_stress", "drop_p_int_R", "drop_p_mech_R",
-					    "drop_p_layer_R", "budget_ok", "film_dmin", "drop_dmin",
+	static const char *const cols[] = { "film_energy",      "film_stress",     "drop_p_int_R", "drop_p_mech_R",
+					    "drop_p_layer_R",   "budget_ok",       "film_dmin",    "drop_dmin",
 					    "film_energy_rise", "drop_energy_rise" };
 	int c[10], cv = data_text_col(t, "variant"), cs = data_text_col(t, "state");
 	for (int k = 0; k < 10; k++)
 		c[k] = data_text_col(t, cols[k]);
 	for (size_t r = 0; r < t->n; r++) {
-		for (const char *p = data_text_get(t, r, cv); *p; p++)   /* its underscores escaped */
+		for (const char *p = data_text_get(t, r, cv); *p; p++) /* its underscores escaped */
 			if (*p == '_')
 				fputs("\\_", f);
 			else
@@ -81,20 +82,23 @@ static void conclusions(FILE *f, const struct data_text *t)
 	char b[12][32];
 #define G(k, v, col) g(t, v, col, b[k], sizeof b[k])
 	fputs("\\paragraph{Conclusions.}\n", f);
-	fprintf(f, "(1) Surface stress is not surface energy: the relaxed film of the default reading has a surface "
+	fprintf(f,
+		"(1) Surface stress is not surface energy: the relaxed film of the default reading has a surface "
 		"energy of %s but a surface stress of %s per unit length (row default). ",
 		G(0, "default", "film_energy"), G(1, "default", "film_stress"));
 	long d = row_of(t, "default");
 	char pct[32] = "n/a";
 	if (d >= 0)
 		snprintf(pct, sizeof pct, "%.0f", data_text_num(t, (size_t)d, data_text_col(t, "virial_vs_film_pct")));
-	fprintf(f, "(2) The paper's capillary measure, the interior mean of the Eq.~(6) pressure, overstates the "
+	fprintf(f,
+		"(2) The paper's capillary measure, the interior mean of the Eq.~(6) pressure, overstates the "
 		"mechanical pressure of a relaxed drop: at $R=0.1$, $P R$ is %s from Eq.~(6) but %s from the virial. In "
 		"the disordered bulk of a relaxed drop the many-body force does not vanish (the wide $W_s$ kernel sees a "
 		"density deficit where the short $W$ kernel sees compression), so Eq.~(6) omits a tension carried by "
 		"$P_s$; the mechanical value agrees with the film stress to within %s\\%%. ",
 		G(0, "default", "drop_p_int_R"), G(1, "default", "drop_p_mech_R"), pct);
-	fprintf(f, "(3) The energy created by the explicit strain term (budget rise %s and %s of $E_\\mathrm{mech}(0)$, "
+	fprintf(f,
+		"(3) The energy created by the explicit strain term (budget rise %s and %s of $E_\\mathrm{mech}(0)$, "
 		"film and drop) falls to %s and %s at $\\Delta t/4$ (row dt\\_quarter) and vanishes with the "
 		"full-implicit step (row full\\_implicit: %s and %s), which leaves the sigma measures where they were "
 		"(film stress %s, drop %s and %s): the time integrator fixes the energy claim but not sigma. ",
@@ -103,20 +107,24 @@ static void conclusions(FILE *f, const struct data_text *t)
 		G(4, "full_implicit", "film_energy_rise"), G(5, "full_implicit", "drop_energy_rise"),
 		G(6, "full_implicit", "film_stress"), G(7, "full_implicit", "drop_p_int_R"),
 		G(8, "full_implicit", "drop_p_mech_R"));
-	fprintf(f, "(4) The literal normalisation $w=W/N_0$ scales the reported Eq.~(6) pressure by $N_0/M_0=0.414$ "
+	fprintf(f,
+		"(4) The literal normalisation $w=W/N_0$ scales the reported Eq.~(6) pressure by $N_0/M_0=0.414$ "
 		"(drop %s against a virial %s) and multiplies the energy creation (rise %s). ",
 		G(0, "literal_N0", "drop_p_int_R"), G(1, "literal_N0", "drop_p_mech_R"),
 		G(2, "literal_N0", "film_energy_rise"));
-	fprintf(f, "(5) Reading S clusters under the symplectic step (dmin %s and %s $l_0$) and, full-implicit, does "
+	fprintf(f,
+		"(5) Reading S clusters under the symplectic step (dmin %s and %s $l_0$) and, full-implicit, does "
 		"not cluster (%s, %s) but its drops cannot settle: the compression relaxes on $\\lambda/\\kappa = 100$ "
 		"time units, so their Eq.~(6) pressure (%s) is mostly bulk-viscous. ",
 		G(0, "reading_S", "film_dmin"), G(1, "reading_S", "drop_dmin"), G(2, "reading_S_full", "film_dmin"),
 		G(3, "reading_S_full", "drop_dmin"), G(4, "reading_S_full", "drop_p_int_R"));
-	fprintf(f, "(6) A disordered start (row jitter) changes nothing (%s, %s, %s); the self term scales every "
+	fprintf(f,
+		"(6) A disordered start (row jitter) changes nothing (%s, %s, %s); the self term scales every "
 		"measure by about $(9.68/10.68)^2$ (film stress %s). ",
 		G(0, "jitter", "film_stress"), G(1, "jitter", "drop_p_int_R"), G(2, "jitter", "drop_p_mech_R"),
 		G(3, "self_term", "film_stress"));
-	fprintf(f, "(7) Where it breaks: at $\\Delta t = 0.002$ the default %s but creates %s and %s times "
+	fprintf(f,
+		"(7) Where it breaks: at $\\Delta t = 0.002$ the default %s but creates %s and %s times "
 		"$E_\\mathrm{mech}(0)$ and its film stress falls to %s; at $\\Delta t = 0.004$ it %s, and so does the "
 		"full-implicit step (%s: the indefinite Newton system defeats CR); $r_{es} = 0.012 < r_e$ %s (the "
 		"surface model's explicit limit falls below $\\Delta t$), as the paper warns; a wider $r_{es} = 0.045$ "
@@ -135,7 +143,7 @@ static void conclusions(FILE *f, const struct data_text *t)
 static void amplitude(FILE *f, const char *path)
 {
 	struct data_text t;
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (!exists(path) || said(data_text_read(path, &t, &err), &err))
 		return;
 	int cr = data_text_col(&t, "strain_rate"), cs = data_text_col(&t, "sigma"), cp = data_text_col(&t, "period");
@@ -169,7 +177,7 @@ static double settled(const struct data_text *t, const char *w, const char *m, c
 static void settling(FILE *f, const char *path)
 {
 	struct data_text t;
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (!exists(path) || said(data_text_read(path, &t, &err), &err))
 		return;
 	int cw = data_text_col(&t, "window_end");
@@ -179,11 +187,12 @@ static void settling(FILE *f, const char *path)
 		while (q < r && strcmp(data_text_get(&t, q, cw), w))
 			q++;
 		if (q < r)
-			continue;   /* each window once, in the order of the file */
+			continue; /* each window once, in the order of the file */
 		long end = (long)data_text_num(&t, r, cw);
 		fprintf(f, "%s$[%ld, %ld]$: %.3g, intercept %.3g (Eq.~(6)); %.3g, intercept %.3g (virial)",
-			r ? "; " : "\\par (9) Settling (hypothesis 5): the capillary-pressure sigma of the full run against "
-				   "the averaging window (unweighted line over all radii and realisations): ",
+			r ? "; "
+			  : "\\par (9) Settling (hypothesis 5): the capillary-pressure sigma of the full run against "
+			    "the averaging window (unweighted line over all radii and realisations): ",
 			end - 1, end, settled(&t, w, "Eq6", "sigma"), settled(&t, w, "Eq6", "intercept"),
 			settled(&t, w, "virial", "sigma"), settled(&t, w, "virial", "intercept"));
 	}
@@ -195,7 +204,7 @@ static void settling(FILE *f, const char *path)
 int write_reproduction(FILE *f, const char *adoption)
 {
 	struct data_text t;
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (data_text_read(adoption, &t, &err)) {
 		fprintf(stderr, "report-values: %s\n", err.msg);
 		return 1;

@@ -47,7 +47,7 @@ static void snaps_list(const char *dir, struct snaps *s)
 		sfmt(p, sizeof p, "%s/%s", dir, names[i]);
 		double t = data_snap_time(p);
 		if (!isfinite(t) || (s->n && t <= s->t[s->n - 1]))
-			continue;  /* names are zero-padded steps: sorted by name is by time */
+			continue; /* names are zero-padded steps: sorted by name is by time */
 		s->path[s->n] = strdup(p);
 		s->t[s->n++] = t;
 	}
@@ -140,7 +140,8 @@ void write_select(struct ctx *c)
 	if (!f)
 		return;
 	fputs("# written by report-values: the run folders and snapshots of the figures (a list's items are\n"
-	      "# separated by blanks: figures.sh takes paths without blanks)\nkey,value\n", f);
+	      "# separated by blanks: figures.sh takes paths without blanks)\nkey,value\n",
+	      f);
 	fprintf(f, "drop_dir,%s\npress_dir,%s\nrise_dir,%s\n", c->dir_drop, c->dir_press, c->dir_rise);
 
 	/* Fig. 2: nine snapshots over one period from t = 0 (the fitted period, else
@@ -207,8 +208,12 @@ void write_select(struct ctx *c)
 		}
 		/* the kept sites as a snapshot of their own, written through the data layer */
 		size_t nk = (size_t)keep ? (size_t)keep : 1;
-		struct data_snap out = { .t = 0.0, .step = -1, .n = (size_t)keep, .nfield = 2,
-					 .fname = { "type", "velocity" }, .ncomp = { 1, 3 } };
+		struct data_snap out = { .t = 0.0,
+					 .step = -1,
+					 .n = (size_t)keep,
+					 .nfield = 2,
+					 .fname = { "type", "velocity" },
+					 .ncomp = { 1, 3 } };
 		out.x = malloc(nk * sizeof *out.x);
 		out.y = malloc(nk * sizeof *out.y);
 		out.f[0] = malloc(nk * sizeof *out.f[0]);

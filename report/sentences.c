@@ -26,11 +26,13 @@ void write_sentences(FILE *f, struct ctx *c)
 	double falls = jnum(jkey(bench(c, B_PRESS), "p_mech_R_falls_with_density"));
 	if (isfinite(falls)) {
 		fputs(" Ordered by their surface particles per length (Fig.~\\ref{fig:surface-density}), the radii's "
-		      "$P_\\mathrm{mech} R$ ", f);
+		      "$P_\\mathrm{mech} R$ ",
+		      f);
 		if (falls > 0)
 			fputs("fall monotonically: a drop's stress follows the density its surface froze with.", f);
 		else
-			fputs("are not monotone in it here, unlike the runs of record (\\texttt{docs/findings.md}).", f);
+			fputs("are not monotone in it here, unlike the runs of record (\\texttt{docs/findings.md}).",
+			      f);
 	}
 	macro_end(f);
 
@@ -78,8 +80,10 @@ void write_sentences(FILE *f, struct ctx *c)
 	struct data_series s;
 	macro_begin(f, "EnergySentence");
 	if (c->dir_drop[0] && load_series(path, &s) == 0) {
-		const double *t = data_series_col(&s, "t"), *et = data_series_col(&s, "etotal"), *em = data_series_col(&s, "emech");
-		const double *px = data_series_col(&s, "px"), *py = data_series_col(&s, "py"), *lz = data_series_col(&s, "lz");
+		const double *t = data_series_col(&s, "t"), *et = data_series_col(&s, "etotal"),
+			     *em = data_series_col(&s, "emech");
+		const double *px = data_series_col(&s, "px"), *py = data_series_col(&s, "py"),
+			     *lz = data_series_col(&s, "lz");
 		int n = s.n;
 		if (t && et && n > 1) {
 			/* the rise above the running minimum, as the energy checks measure it */
@@ -120,10 +124,11 @@ void write_sentences(FILE *f, struct ctx *c)
 	} else
 		fputs("No droplet-oscillation series.csv was found.", f);
 	macro_end(f);
-	macro_text(f, "FitSource", c->fit_source[0] ? c->fit_source
-						 : "none (results.json has no fit parameters and out/data no fitted curve)");
-	macro_text(f, "CircleSource", c->circle_source[0] ? c->circle_source
-						       : "none (no circle fits in results.json or out/data)");
+	macro_text(f, "FitSource",
+		   c->fit_source[0] ? c->fit_source
+				    : "none (results.json has no fit parameters and out/data no fitted curve)");
+	macro_text(f, "CircleSource",
+		   c->circle_source[0] ? c->circle_source : "none (no circle fits in results.json or out/data)");
 	macro_text(f, "DropDir", c->dir_drop[0] ? c->dir_drop + strlen(c->out) + 1 : "none");
 	macro_text(f, "PressDir", c->dir_press[0] ? c->dir_press + strlen(c->out) + 1 : "none");
 	macro_text(f, "RiseDir", c->dir_rise[0] ? c->dir_rise + strlen(c->out) + 1 : "none");

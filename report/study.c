@@ -63,10 +63,12 @@ static void bulk(FILE *f, struct study *s)
 	FILE *agp = nall ? open_out(s->c->data, "fail_area.gp") : NULL;
 	if (dat)
 		fputs("# written by report-values from study/methods.csv (experiment bulk): per model a block\n"
-		      "# 1/R [1/m]  P_int [N/m]  its error [N/m]  R [m]\n", dat);
+		      "# 1/R [1/m]  P_int [N/m]  its error [N/m]  R [m]\n",
+		      dat);
 	if (adat)
 		fputs("# written by report-values from the largest bulk drop's series.csv per model: a block each\n"
-		      "# t [s]  area(t)/area(0) = (rx^2 + ry^2)/(rx0^2 + ry0^2)\n", adat);
+		      "# t [s]  area(t)/area(0) = (rx^2 + ry^2)/(rx0^2 + ry0^2)\n",
+		      adat);
 	int nb = 0, na = 0;
 	macro_begin(f, "BulkRows");
 	for (size_t m = 0; m < nm; m++) {
@@ -127,7 +129,9 @@ static void bulk(FILE *f, struct study *s)
 		fputs("\\multicolumn{6}{@{}l}{no rows of experiment \\texttt{bulk} in methods.csv} \\\\\n", f);
 	macro_end(f);
 	if (gp) {
-		fprintf(gp, "# written by report-values: the weighted least-squares lines P = slope/R + icpt\nnb = %d\n", nb);
+		fprintf(gp,
+			"# written by report-values: the weighted least-squares lines P = slope/R + icpt\nnb = %d\n",
+			nb);
 		gp_num(gp, "target", jnum(jkey(s->a, "target")));
 		fclose(gp);
 	}
@@ -139,7 +143,7 @@ static void bulk(FILE *f, struct study *s)
 		fclose(dat);
 	if (adat)
 		fclose(adat);
-	if (nb == 0)   /* no points: no figure (figures.sh tests the file) */
+	if (nb == 0) /* no points: no figure (figures.sh tests the file) */
 		study_remove_data(s, "fail_bulk.dat");
 	if (na == 0)
 		study_remove_data(s, "fail_area.dat");
@@ -171,11 +175,14 @@ static void bulk(FILE *f, struct study *s)
 			fputs(", ", f);
 			tex_num(f, jnum(jkey(e, "intercept_z")), 2);
 			fprintf(f, " standard errors from zero (%s)",
-				!strcmp(v, "bulk") ? "a bulk pressure the Laplace law does not have"
-				: !strcmp(v, "marginal") ? "marginal" : "consistent with none");
+				!strcmp(v, "bulk")       ? "a bulk pressure the Laplace law does not have"
+				: !strcmp(v, "marginal") ? "marginal"
+							 : "consistent with none");
 		}
-		fprintf(f, "%s. ", json_object_get_int(jkey(e, "n")) == 2
-					  ? "; from two radii only, so its errors are the weights' alone" : "");
+		fprintf(f, "%s. ",
+			json_object_get_int(jkey(e, "n")) == 2
+				? "; from two radii only, so its errors are the weights' alone"
+				: "");
 	}
 	int said_eq6 = 0;
 	for (size_t m = 0; m < nm; m++) {
@@ -275,8 +282,8 @@ static void failures(FILE *f, struct study *s)
 
 void write_study(FILE *f, struct ctx *c)
 {
-	struct study s = {.c = c};
-	struct mpf_error err = {0};
+	struct study s = { .c = c };
+	struct mpf_error err = { 0 };
 	char dir[PATHLEN + 16], p[PATHLEN + 32], ap[PATHLEN + 32];
 	sfmt(dir, sizeof dir, "%s/study", c->out);
 	sfmt(p, sizeof p, "%s/methods.csv", dir);
@@ -293,7 +300,8 @@ void write_study(FILE *f, struct ctx *c)
 		else if (data_json_read(ap, &s.a, &err))
 			sfmt(why, sizeof why, "%s", err.msg);
 		else if (json_object_get_int64(jkey(s.a, "runs")) != (int64_t)s.st.n)
-			sfmt(why, sizeof why, "%s is not the analysis of these %zu rows: run vv study %s", ap, s.st.n, dir);
+			sfmt(why, sizeof why, "%s is not the analysis of these %zu rows: run vv study %s", ap, s.st.n,
+			     dir);
 		if (why[0])
 			fprintf(stderr, "report-values: %s\n", why);
 	}

@@ -14,8 +14,8 @@
 
 struct study {
 	struct ctx *c;
-	struct vv_study st;          /* the rows */
-	struct json_object *a;       /* analysis.json */
+	struct vv_study st;    /* the rows */
+	struct json_object *a; /* analysis.json */
 };
 
 void study_title(FILE *f, const char *model);
@@ -26,12 +26,12 @@ const struct vv_study_run *study_row(const struct study *s, struct json_object *
 size_t study_len(struct json_object *a);
 struct json_object *study_at(struct json_object *a, size_t i);
 
-void study_remove_data(const struct study *s, const char *name);   /* a figure's file that has no points */
+void study_remove_data(const struct study *s, const char *name); /* a figure's file that has no points */
 
-void study_momentum(FILE *f, struct study *s);   /* study_fail.c */
+void study_momentum(FILE *f, struct study *s); /* study_fail.c */
 void study_timestep(FILE *f, struct study *s);
 void study_kernel(FILE *f, struct study *s);
-void study_resolution(FILE *f, struct study *s);   /* study_speed.c */
+void study_resolution(FILE *f, struct study *s); /* study_speed.c */
 void study_accuracy(FILE *f, struct study *s);
 
 #endif

@@ -21,7 +21,8 @@ void study_momentum(FILE *f, struct study *s)
 	FILE *gp = nall ? open_out(s->c->data, "fail_momentum.gp") : NULL;
 	if (dat)
 		fputs("# written by report-values from the momentum runs' series.csv: a block per (model, scene)\n"
-		      "# t [s]  |P(t) - P(0)| [kg/s] (points where it is 0 are left out: log scale)\n", dat);
+		      "# t [s]  |P(t) - P(0)| [kg/s] (points where it is 0 are left out: log scale)\n",
+		      dat);
 	int nblock = 0;
 	macro_begin(f, "MomentumRows");
 	for (size_t m = 0; m < nm; m++) {
@@ -59,7 +60,8 @@ void study_momentum(FILE *f, struct study *s)
 				if (gp) {
 					study_gp_str(gp, "model", nblock, model);
 					study_gp_str(gp, "scene", nblock, r->scene);
-					fprintf(gp, "mcol%d = %d\n", nblock, json_object_get_int(jkey(e, "model_index")) + 1);
+					fprintf(gp, "mcol%d = %d\n", nblock,
+						json_object_get_int(jkey(e, "model_index")) + 1);
 				}
 			}
 		}
@@ -85,7 +87,8 @@ void study_momentum(FILE *f, struct study *s)
 	struct json_object *scenes = jkey(mo, "scenes");
 	for (size_t k = 0; k < study_len(scenes); k++) {
 		struct json_object *e = study_at(scenes, k);
-		const struct vv_study_run *hi = study_row(s, jkey(e, "largest")), *lo = study_row(s, jkey(e, "smallest")),
+		const struct vv_study_run *hi = study_row(s, jkey(e, "largest")),
+					  *lo = study_row(s, jkey(e, "smallest")),
 					  *chi = study_row(s, jkey(e, "com_furthest"));
 		if (!hi)
 			continue;
@@ -146,7 +149,8 @@ void study_timestep(FILE *f, struct study *s)
 	FILE *gp = ng ? open_out(s->c->data, "fail_dt.gp") : NULL;
 	if (dat)
 		fputs("# written by report-values from study/methods.csv (experiment dt)\n"
-		      "# dt [s]  row (model, integrator)  ok (1) or failed (0)  cause\n", dat);
+		      "# dt [s]  row (model, integrator)  ok (1) or failed (0)  cause\n",
+		      dat);
 	macro_begin(f, "DtRows");
 	for (size_t g = 0; g < ng; g++) {
 		struct json_object *e = study_at(groups, g), *rows = jkey(e, "rows");
@@ -155,7 +159,9 @@ void study_timestep(FILE *f, struct study *s)
 			const struct vv_study_run *r = study_row(s, study_at(rows, i));
 			if (r)
 				fprintf(dat, "%.10g %zu %d %s\n", r->dt, g + 1, r->ok,
-					r->ok ? "ok" : r->cause[0] ? r->cause : "?");
+					r->ok         ? "ok"
+					: r->cause[0] ? r->cause
+						      : "?");
 		}
 		if (gp) {
 			char lab[80];
@@ -241,7 +247,8 @@ void study_kernel(FILE *f, struct study *s)
 	FILE *dat = n ? open_out(s->c->data, "fail_kernel.dat") : NULL;
 	if (dat) {
 		fputs("# written by report-values from study/methods.csv (experiment kernel, film, manybody)\n"
-		      "# r_es [m]  sigma [N/m]  its error  nn_spread  dmin [l0]  ok (1) or failed (0)\n", dat);
+		      "# r_es [m]  sigma [N/m]  its error  nn_spread  dmin [l0]  ok (1) or failed (0)\n",
+		      dat);
 		for (size_t i = 0; i < n; i++) {
 			const struct vv_study_run *r = study_row(s, jkey(study_at(rows, i), "row"));
 			if (r)
@@ -315,7 +322,9 @@ void study_kernel(FILE *f, struct study *s)
 		fputs(nbf ? ")" : "", f);
 		fputs(nb > 1 ? "; their smallest pair distance is " : "; its smallest pair distance is ", f);
 		tex_num(f, jnum(jkey(k, "below_dmin")), 2);
-		fputs(nb > 1 ? "~$l_0$ and their largest nearest-neighbour spread " : "~$l_0$ and its nearest-neighbour spread ", f);
+		fputs(nb > 1 ? "~$l_0$ and their largest nearest-neighbour spread "
+			     : "~$l_0$ and its nearest-neighbour spread ",
+		      f);
 		tex_num(f, jnum(jkey(k, "below_nn_spread")), 2);
 		fputs(", against ", f);
 		tex_num(f, jnum(jkey(k, "above_dmin")), 2);

@@ -22,11 +22,13 @@ void study_resolution(FILE *f, struct study *s)
 	FILE *gp = ns ? open_out(s->c->data, "speed_resolution.gp") : NULL;
 	if (dat)
 		fputs("# written by report-values from study/methods.csv (experiment resolution, manybody):\n"
-		      "# a block per scene: l0 [m]  sigma [N/m]  its error  wall [s]  particle-steps\n", dat);
+		      "# a block per scene: l0 [m]  sigma [N/m]  its error  wall [s]  particle-steps\n",
+		      dat);
 	int nblock = 0;
 	macro_begin(f, "ResolutionRows");
 	for (size_t k = 0; k < ns; k++) {
-		struct json_object *e = study_at(scenes, k), *rows = jkey(e, "rows"), *us = jkey(e, "us_per_particle_step");
+		struct json_object *e = study_at(scenes, k), *rows = jkey(e, "rows"),
+				   *us = jkey(e, "us_per_particle_step");
 		const char *sc = jstr(jkey(e, "scene"));
 		size_t na = study_len(rows);
 		for (size_t i = 0; i < na; i++) {
@@ -100,7 +102,8 @@ void study_resolution(FILE *f, struct study *s)
 	for (size_t k = 0; k < ns; k++) {
 		struct json_object *e = study_at(scenes, k), *conv = jkey(e, "converging");
 		size_t n = study_len(conv);
-		const struct vv_study_run *fine = study_row(s, study_at(conv, 0)), *coarse = study_row(s, study_at(conv, n - 1));
+		const struct vv_study_run *fine = study_row(s, study_at(conv, 0)),
+					  *coarse = study_row(s, study_at(conv, n - 1));
 		if (n < 2 || !fine || !coarse)
 			continue;
 		int monotone = jbool(jkey(e, "monotone")) == 1;
@@ -119,7 +122,8 @@ void study_resolution(FILE *f, struct study *s)
 		fputs("~m", f);
 		if (!monotone && json_object_get_int(jkey(e, "steps")) >= 2)
 			fputs(", not monotonically: outside the asymptotic range, so no order of convergence is "
-			      "claimed", f);
+			      "claimed",
+			      f);
 		if (isfinite(p_rich)) {
 			fputs("; the three finest levels give order $p = $ ", f);
 			tex_num(f, p_rich, 3);
@@ -153,7 +157,8 @@ static void points(struct study *s, struct json_object *pts)
 	int nb = 0;
 	if (dat)
 		fputs("# written by report-values from study/methods.csv: rows with a theory reference, a block\n"
-		      "# per model: wall [s]  |sigma/sigma_th - 1|  scene  |sigma/sigma_ref - 1| (film-relative)\n", dat);
+		      "# per model: wall [s]  |sigma/sigma_th - 1|  scene  |sigma/sigma_ref - 1| (film-relative)\n",
+		      dat);
 	struct json_object *models = jkey(s->a, "models");
 	for (size_t m = 0; m < study_len(models) && dat && gp; m++) {
 		const char *model = jstr(study_at(models, m));
@@ -215,7 +220,8 @@ void study_accuracy(FILE *f, struct study *s)
 	for (size_t k = 0; k < study_len(ch); k++) {
 		struct json_object *e = study_at(ch, k);
 		const char *sc = jstr(jkey(e, "scene"));
-		const struct vv_study_run *conv = study_row(s, jkey(e, "converged")), *best = study_row(s, jkey(e, "best"));
+		const struct vv_study_run *conv = study_row(s, jkey(e, "converged")),
+					  *best = study_row(s, jkey(e, "best"));
 		if (!conv)
 			continue;
 		tex_text(f, sc);
@@ -243,14 +249,16 @@ void study_accuracy(FILE *f, struct study *s)
 			fputs("\\,\\%) & ", f);
 			tex_num(f, best->wall_s, 3);
 			if (jbool(jkey(e, "best_is_converged")) == 1)
-				sl += (size_t)sfmt(sentence + sl, sizeof sentence - sl,
-						   "%sfor %s only the converged run itself is within %g\\,\\%% (%.3g~s)",
-						   sl ? "; " : "", sc, 100 * within, best->wall_s);
+				sl += (size_t)sfmt(
+					sentence + sl, sizeof sentence - sl,
+					"%sfor %s only the converged run itself is within %g\\,\\%% (%.3g~s)",
+					sl ? "; " : "", sc, 100 * within, best->wall_s);
 			else
-				sl += (size_t)sfmt(sentence + sl, sizeof sentence - sl,
-						   "%sfor %s the cheapest run within %g\\,\\%% costs %.3g~s, %.3g times less "
-						   "than the converged one", sl ? "; " : "", sc, 100 * within, best->wall_s,
-						   jnum(jkey(e, "speedup")));
+				sl += (size_t)sfmt(
+					sentence + sl, sizeof sentence - sl,
+					"%sfor %s the cheapest run within %g\\,\\%% costs %.3g~s, %.3g times less "
+					"than the converged one",
+					sl ? "; " : "", sc, 100 * within, best->wall_s, jnum(jkey(e, "speedup")));
 			if (sl >= sizeof sentence)
 				sl = sizeof sentence - 1;
 		} else
@@ -258,7 +266,8 @@ void study_accuracy(FILE *f, struct study *s)
 		fputs(" \\\\\n", f);
 	}
 	if (!study_len(ch))
-		fputs("\\multicolumn{5}{@{}l}{no resolution rows of the many-body model: no converged $\\sigma$} \\\\\n", f);
+		fputs("\\multicolumn{5}{@{}l}{no resolution rows of the many-body model: no converged $\\sigma$} \\\\\n",
+		      f);
 	macro_end(f);
 
 	macro_begin(f, "AccuracySentence");
@@ -266,7 +275,8 @@ void study_accuracy(FILE *f, struct study *s)
 		fputs("No run has a theory reference (\\texttt{make study-methods} writes it).", f);
 	else {
 		int paper_on = json_object_get_int(jkey(acc, "paper_on_front"));
-		fprintf(f, "Of the %zu settings, %d are on the Pareto front", np, json_object_get_int(jkey(acc, "pareto")));
+		fprintf(f, "Of the %zu settings, %d are on the Pareto front", np,
+			json_object_get_int(jkey(acc, "pareto")));
 		if (paper_on >= 0)
 			fprintf(f, "; the paper's setting %s on it", paper_on ? "is" : "is not");
 		struct json_object *lo = study_at(pts, (size_t)json_object_get_int64(jkey(acc, "smallest")));

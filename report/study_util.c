@@ -9,9 +9,9 @@
 #include "latex.h"
 #include "study.h"
 
-static const char *const KNOWN[] = {"manybody", "pairwise", "tm", "csf"};
-static const char *const KNOWN_TITLE[] = {"many-body", "pairwise (Kondo et al.\\ 2007)",
-					  "Tartakovsky--Meakin", "CSF"};
+static const char *const KNOWN[] = { "manybody", "pairwise", "tm", "csf" };
+static const char *const KNOWN_TITLE[] = { "many-body", "pairwise (Kondo et al.\\ 2007)", "Tartakovsky--Meakin",
+					   "CSF" };
 
 void study_title(FILE *f, const char *model)
 {

@@ -17,7 +17,7 @@ void sigma_row(FILE *f, const struct ctx *c, int b)
 {
 	fprintf(f, "%s & ", BENCH_TITLE[b]);
 	tex_num(f, c->sigma[b], 4);
-	if (isfinite(c->sigma[b])) {  /* a missing error shows as "+- n/a" */
+	if (isfinite(c->sigma[b])) { /* a missing error shows as "+- n/a" */
 		fputs(" $\\pm$ ", f);
 		tex_num(f, c->sigma_err[b], 2);
 	}
@@ -54,7 +54,7 @@ void sigma_row(FILE *f, const struct ctx *c, int b)
 /* What a check tests, from results.json if it says, else from its name. */
 static const char *check_doc(const char *name, struct json_object *c)
 {
-	static const char *const keys[] = {"what", "doc", "description", "test", "tests", NULL};
+	static const char *const keys[] = { "what", "doc", "description", "test", "tests", NULL };
 	for (const char *const *k = keys; *k; k++) {
 		const char *s = jstr(jkey(c, *k));
 		if (s)
@@ -63,28 +63,31 @@ static const char *check_doc(const char *name, struct json_object *c)
 	static const struct {
 		const char *part, *doc;
 	} known[] = {
-		{"es_localised", "the surface energy sits on the surface layer (share of E_s near the free surface, Fig. 5)"},
-		{"energy_budget", "E_total = E_mech + dissipated stays at its initial value (no energy created)"},
-		{"emech", "the mechanical energy never rises (the paper's claim of section 2.1)"},
-		{"angular_momentum", "angular momentum conserved to the solver residual"},
-		{"kernel", "lattice constants and operators of the kernels (N0, M0, Ns0) as pinned in docs/model.md"},
-		{"cluster", "no particle clustering: smallest pair distance at least 0.5 l0 throughout"},
-		{"dmin", "smallest pair distance relative to l0"},
-		{"momentum", "linear and angular momentum conserved to the solver residual"},
-		{"conservation", "momentum and energy budget conserved (E_kin + E_P + E_s + E_g + dissipated)"},
-		{"energy", "the mechanical energy does not grow (thermodynamic consistency)"},
-		{"es_final", "surface energy of the final state against the frozen-lattice estimate"},
-		{"galilean", "Galilean invariance: a translated run stays with realisation 1 as long as realisation 2 (perturbed by 1e-9 l0) does"},
-		{"converge", "the implicit solve reached its tolerance"},
-		{"status", "every run finished"},
-		{"runs", "every run finished"},
-		{"band", "sigma inside the reproduction band"},
-		{"error_bars", "the realisations scatter as their within-run errors say: pooled sqrt(chi2 / dof) within a factor of the limit either way"},
-		{"ratio", "agreement of the sigma estimates (max / min)"},
-		{"intercept", "the Young-Laplace intercept is zero within its error"},
-		{"period", "oscillation period measured and finite"},
-		{"equilibrium", "an equilibrium was reached for the time averages"},
-		{"sigma", "a sigma estimate exists and is finite"},
+		{ "es_localised",
+		  "the surface energy sits on the surface layer (share of E_s near the free surface, Fig. 5)" },
+		{ "energy_budget", "E_total = E_mech + dissipated stays at its initial value (no energy created)" },
+		{ "emech", "the mechanical energy never rises (the paper's claim of section 2.1)" },
+		{ "angular_momentum", "angular momentum conserved to the solver residual" },
+		{ "kernel", "lattice constants and operators of the kernels (N0, M0, Ns0) as pinned in docs/model.md" },
+		{ "cluster", "no particle clustering: smallest pair distance at least 0.5 l0 throughout" },
+		{ "dmin", "smallest pair distance relative to l0" },
+		{ "momentum", "linear and angular momentum conserved to the solver residual" },
+		{ "conservation", "momentum and energy budget conserved (E_kin + E_P + E_s + E_g + dissipated)" },
+		{ "energy", "the mechanical energy does not grow (thermodynamic consistency)" },
+		{ "es_final", "surface energy of the final state against the frozen-lattice estimate" },
+		{ "galilean",
+		  "Galilean invariance: a translated run stays with realisation 1 as long as realisation 2 (perturbed by 1e-9 l0) does" },
+		{ "converge", "the implicit solve reached its tolerance" },
+		{ "status", "every run finished" },
+		{ "runs", "every run finished" },
+		{ "band", "sigma inside the reproduction band" },
+		{ "error_bars",
+		  "the realisations scatter as their within-run errors say: pooled sqrt(chi2 / dof) within a factor of the limit either way" },
+		{ "ratio", "agreement of the sigma estimates (max / min)" },
+		{ "intercept", "the Young-Laplace intercept is zero within its error" },
+		{ "period", "oscillation period measured and finite" },
+		{ "equilibrium", "an equilibrium was reached for the time averages" },
+		{ "sigma", "a sigma estimate exists and is finite" },
 	};
 	for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
 		if (strstr(name, known[i].part))
@@ -98,10 +101,11 @@ void write_checks(FILE *f, const struct ctx *c)
 	int n = 0, nfail = 0;
 	macro_begin(f, "CheckRows");
 	if (ck && json_object_is_type(ck, json_type_object)) {
-		json_object_object_foreach(ck, name, o) {
+		json_object_object_foreach(ck, name, o)
+		{
 			int pass = jbool(jkey(o, "pass"));
 			int upper = jbool(jkey(o, "upper"));
-			const char *cmp = jstr(jkey(o, "comparison"));  /* "value <= limit" */
+			const char *cmp = jstr(jkey(o, "comparison")); /* "value <= limit" */
 			if (upper < 0 && cmp)
 				upper = strstr(cmp, "<") ? 1 : strstr(cmp, ">") ? 0 : -1;
 			n++;
@@ -119,8 +123,10 @@ void write_checks(FILE *f, const struct ctx *c)
 			fputs(upper == 1 ? "$\\le$ " : upper == 0 ? "$\\ge$ " : "", f);
 			tex_json(f, jkey(o, "limit"));
 			fputs(" & ", f);
-			fputs(pass == 1 ? "\\textcolor{okgreen}{\\textbf{pass}}" : pass == 0 ? "\\textcolor{red}{\\textbf{FAIL}}"
-											: "\\textcolor{red}{n/a}", f);
+			fputs(pass == 1   ? "\\textcolor{okgreen}{\\textbf{pass}}"
+			      : pass == 0 ? "\\textcolor{red}{\\textbf{FAIL}}"
+					  : "\\textcolor{red}{n/a}",
+			      f);
 			fputs(" \\\\*\n\\multicolumn{4}{@{}p{0.95\\linewidth}@{}}{\\small\\quad ", f);
 			const char *doc = check_doc(name, o);
 			fputs("\\emph{Tests:} ", f);
@@ -176,7 +182,8 @@ void write_runs(FILE *f, const struct ctx *c)
 	int n = 0;
 	macro_begin(f, "RunRows");
 	if (runs && json_object_is_type(runs, json_type_object)) {
-		json_object_object_foreach(runs, name, o) {
+		json_object_object_foreach(runs, name, o)
+		{
 			total += run_row(f, name, o, "", 1);
 			n++;
 		}
@@ -194,7 +201,7 @@ void write_runs(FILE *f, const struct ctx *c)
 				char p[PATHLEN + 64], name[PATHLEN];
 				sfmt(p, sizeof p, "%s/%s/run.json", cd, v[k]);
 				struct json_object *o;
-				struct mpf_error err = {0};
+				struct mpf_error err = { 0 };
 				if (!exists(p) || said(data_json_read(p, &o, &err), &err))
 					continue;
 				sfmt(name, sizeof name, "%s/%s", cases[i], v[k]);
@@ -219,15 +226,16 @@ void write_table1(FILE *f, const struct ctx *c)
 	static const struct {
 		const char *key, *printed, *symbol, *unit;
 	} row[] = {
-		{"dt", "Time step $\\Delta t$ = 0.001", "$\\Delta t$", "s"},
-		{"l0", "Particle spacing $l_0$ = 0.01", "$l_0$", "m"},
-		{"mass", "Mass $m$ = 0.0001", "$m$", "kg (per unit depth)"},
-		{"mu", "Viscosity $\\mu$ = $1.0\\times10^{-10}$", "$\\mu$", "Pa\\,s"},
-		{"re", "Effective radius $r_e$ = 0.015", "$r_e$", "m"},
-		{"table1_kappa", "Bulk viscosity $\\kappa$ = 100", "$\\kappa$", "bulk modulus (times the strain)"},
-		{"table1_lambda", "Bulk modulus $\\lambda$ = 10000", "$\\lambda$", "bulk viscosity (times the strain rate)"},
-		{"res", "Effective radius $r_{es}$ = 0.032", "$r_{es}$", "m"},
-		{"a", "Coefficient $a$ = 0.01", "$a$", "surface-tension coefficient, Eq.~(8)"},
+		{ "dt", "Time step $\\Delta t$ = 0.001", "$\\Delta t$", "s" },
+		{ "l0", "Particle spacing $l_0$ = 0.01", "$l_0$", "m" },
+		{ "mass", "Mass $m$ = 0.0001", "$m$", "kg (per unit depth)" },
+		{ "mu", "Viscosity $\\mu$ = $1.0\\times10^{-10}$", "$\\mu$", "Pa\\,s" },
+		{ "re", "Effective radius $r_e$ = 0.015", "$r_e$", "m" },
+		{ "table1_kappa", "Bulk viscosity $\\kappa$ = 100", "$\\kappa$", "bulk modulus (times the strain)" },
+		{ "table1_lambda", "Bulk modulus $\\lambda$ = 10000", "$\\lambda$",
+		  "bulk viscosity (times the strain rate)" },
+		{ "res", "Effective radius $r_{es}$ = 0.032", "$r_{es}$", "m" },
+		{ "a", "Coefficient $a$ = 0.01", "$a$", "surface-tension coefficient, Eq.~(8)" },
 	};
 	macro_begin(f, "TableOneRows");
 	for (size_t i = 0; i < sizeof row / sizeof row[0]; i++) {
@@ -250,22 +258,31 @@ void write_table1(FILE *f, const struct ctx *c)
 	const char *rt = c->have_table1 ? data_case_get(&c->table1, "reading") : NULL;
 	const char *rc = c->have_case ? data_case_get(&c->casekv, "reading") : NULL;
 	const char *rd = rc ? rc : rt;
-	double tk = c->have_table1 && data_case_get(&c->table1, "table1_kappa") ? atof(data_case_get(&c->table1, "table1_kappa")) : 100;
-	double tl = c->have_table1 && data_case_get(&c->table1, "table1_lambda") ? atof(data_case_get(&c->table1, "table1_lambda")) : 10000;
+	double tk = c->have_table1 && data_case_get(&c->table1, "table1_kappa")
+			    ? atof(data_case_get(&c->table1, "table1_kappa"))
+			    : 100;
+	double tl = c->have_table1 && data_case_get(&c->table1, "table1_lambda")
+			    ? atof(data_case_get(&c->table1, "table1_lambda"))
+			    : 10000;
 	double kc = c->have_case && data_case_get(&c->casekv, "kappa") ? atof(data_case_get(&c->casekv, "kappa")) : NAN;
-	double lc = c->have_case && data_case_get(&c->casekv, "lambda") ? atof(data_case_get(&c->casekv, "lambda")) : NAN;
+	double lc = c->have_case && data_case_get(&c->casekv, "lambda") ? atof(data_case_get(&c->casekv, "lambda"))
+									: NAN;
 	const char *dts = c->have_case ? data_case_get(&c->casekv, "dt") : NULL;
 	if (!dts && c->have_table1)
 		dts = data_case_get(&c->table1, "dt");
-	double dt = dts ? atof(dts) : 0.001;  /* Table 1 */
+	double dt = dts ? atof(dts) : 0.001; /* Table 1 */
 	macro_begin(f, "ReadingText");
 	if (rd && strcmp(rd, "N") == 0)
-		fprintf(f, "Reading~N (names kept): the bulk modulus is $\\kappa = %g$ (multiplies the strain) and the "
-			   "bulk viscosity is $\\lambda = %g$ (multiplies the strain rate), per docs/model.md; "
-			   "$\\kappa\\,\\Delta t = %g$.", tl, tk, tl * dt);
+		fprintf(f,
+			"Reading~N (names kept): the bulk modulus is $\\kappa = %g$ (multiplies the strain) and the "
+			"bulk viscosity is $\\lambda = %g$ (multiplies the strain rate), per docs/model.md; "
+			"$\\kappa\\,\\Delta t = %g$.",
+			tl, tk, tl * dt);
 	else if (rd && strcmp(rd, "S") == 0)
-		fprintf(f, "Reading~S (symbols kept): $\\kappa = %g$ is the bulk modulus and $\\lambda = %g$ the bulk "
-			   "viscosity, per docs/model.md; $\\kappa\\,\\Delta t = %g$.", tk, tl, tk * dt);
+		fprintf(f,
+			"Reading~S (symbols kept): $\\kappa = %g$ is the bulk modulus and $\\lambda = %g$ the bulk "
+			"viscosity, per docs/model.md; $\\kappa\\,\\Delta t = %g$.",
+			tk, tl, tk * dt);
 	else
 		fputs("\\textcolor{red}{The reading (N or S) is not stated in table1.ini nor in a case.txt.}", f);
 	fputs(" \\texttt{reference/table1.ini} says \\texttt{reading = ", f);
@@ -285,9 +302,9 @@ void write_table1(FILE *f, const struct ctx *c)
 	}
 	macro_end(f);
 
-	static const char *const choice[] = {"integrator", "strain_clip", "ps_clip", "ns0_self", "viscosity",
-					     "normalisation", "surface_model", "linear_solver", "preconditioner",
-					     "tolerance", "surface_threshold"};
+	static const char *const choice[] = { "integrator",     "strain_clip",   "ps_clip",          "ns0_self",
+					      "viscosity",      "normalisation", "surface_model",    "linear_solver",
+					      "preconditioner", "tolerance",     "surface_threshold" };
 	macro_begin(f, "ChoiceRows");
 	for (size_t i = 0; i < sizeof choice / sizeof choice[0]; i++) {
 		fputs("\\texttt{", f);
@@ -311,7 +328,8 @@ void write_variants(FILE *f, const struct ctx *c)
 	int n = 0;
 	macro_begin(f, "VariantRows");
 	if (v && json_object_is_type(v, json_type_object)) {
-		json_object_object_foreach(v, name, o) {
+		json_object_object_foreach(v, name, o)
+		{
 			fputs("\\textbf{", f);
 			tex_text(f, name);
 			fputs("} & ", f);
@@ -337,7 +355,7 @@ void write_variants(FILE *f, const struct ctx *c)
 	}
 	/* else the study's table (verify/study/study.sh table OUT): one line per run,
 	   experiment,variant,quantity,value,... */
-	static const char *const study_csv[] = {"study/study.csv", "study.csv"};
+	static const char *const study_csv[] = { "study/study.csv", "study.csv" };
 	for (size_t k = 0; !n && k < sizeof study_csv / sizeof study_csv[0]; k++) {
 		char path[PATHLEN + 32], line[2048], head[2048] = "";
 		sfmt(path, sizeof path, "%s/%s", c->out, study_csv[k]);
@@ -401,7 +419,8 @@ void write_bench_details(FILE *f, const struct ctx *c)
 			fputs("\\multicolumn{2}{@{}l}{\\quad n/a: not in results.json} \\\\\n", f);
 			continue;
 		}
-		json_object_object_foreach(o, key, v) {
+		json_object_object_foreach(o, key, v)
+		{
 			fputs("\\quad \\texttt{", f);
 			tex_text(f, key);
 			fputs("} & ", f);

@@ -101,8 +101,11 @@ void write_values(struct ctx *c)
 	int rpass = jbool(jkey(rp, "pass"));
 	if (rpass < 0 && verdict)
 		rpass = strcmp(verdict, "REPRODUCED") == 0;
-	macro_text(f, "ReproVerdict", verdict ? verdict : rpass == 1 ? "REPRODUCED" : rpass == 0 ? "NOT REPRODUCED"
-												 : "NO VERDICT");
+	macro_text(f, "ReproVerdict",
+		   verdict      ? verdict
+		   : rpass == 1 ? "REPRODUCED"
+		   : rpass == 0 ? "NOT REPRODUCED"
+				: "NO VERDICT");
 	macro_text(f, "ReproState", state(rpass));
 	write_list(f, "ReproReasons", jkey(rp, "reasons"), "none given.");
 	int gpass = jbool(jkey(rg, "pass"));

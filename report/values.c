@@ -36,7 +36,8 @@ static void usage(FILE *f)
 	      "values of the gate file (default reference/gate.ini) and the paper's (reference/paper.ini).\n"
 	      "--reproduction prints study.tex, the section \"Reproducing the paper\": the reproduction\n"
 	      "study's table and conclusions from ADOPTION.csv (vv adopt) and the amplitude/ and settling/\n"
-	      "experiments beside it (make study).\n", f);
+	      "experiments beside it (make study).\n",
+	      f);
 }
 
 int main(int argc, char **argv)
@@ -92,7 +93,7 @@ int main(int argc, char **argv)
 	free_list(old, nold);
 
 	char p[PATHLEN + 16];
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	sfmt(p, sizeof p, "%s/results.json", c.out);
 	if (!exists(p))
 		sfmt(c.res_status, sizeof c.res_status, "%s is missing", p);
@@ -108,7 +109,7 @@ int main(int argc, char **argv)
 	pick_run(c.out, BENCH[1], 1, c.dir_press, sizeof c.dir_press);
 	pick_run(c.out, BENCH[2], 0, c.dir_rise, sizeof c.dir_rise);
 	/* Table 1 "as the case says": the droplet run's resolved keys, else any run's */
-	const char *dirs[3] = {c.dir_drop, c.dir_press, c.dir_rise};
+	const char *dirs[3] = { c.dir_drop, c.dir_press, c.dir_rise };
 	for (int i = 0; i < 3 && !c.have_case; i++)
 		if (dirs[i][0]) {
 			sfmt(p, sizeof p, "%s/case.txt", dirs[i]);

@@ -13,7 +13,7 @@
 
 #include "data.h"
 
-#define PI 3.14159265358979323846
+#define PI      3.14159265358979323846
 #define PATHLEN 1024
 
 /* The benchmarks of results.json (the case files verify/<name>.ini): the paper's three
@@ -28,16 +28,16 @@ extern const char *const BENCH_TITLE[NBENCH];
 /* What the tool reads and what it found. */
 struct ctx {
 	char out[PATHLEN], table[PATHLEN], data[PATHLEN], rep[PATHLEN];
-	struct json_object *res;   /* NULL when results.json is missing or unreadable */
+	struct json_object *res; /* NULL when results.json is missing or unreadable */
 	char res_status[512];
 	char dir_drop[PATHLEN], dir_press[PATHLEN], dir_rise[PATHLEN];
 	struct data_case table1, casekv;
 	int have_table1, have_case;
 	double sigma[NBENCH], sigma_err[NBENCH], sigma_spread[NBENCH], paper[NBENCH];
-	int nreal[NBENCH];                         /* realisations behind each sigma */
-	double scatter[NBENCH];                    /* sqrt(scatter_chi2 / scatter_dof) */
-	double theory_stress, theory_stress_se;    /* results.json theory: the face's surface stress */
-	char fit_source[128], circle_source[128];  /* where the fitted curves came from */
+	int nreal[NBENCH];                        /* realisations behind each sigma */
+	double scatter[NBENCH];                   /* sqrt(scatter_chi2 / scatter_dof) */
+	double theory_stress, theory_stress_se;   /* results.json theory: the face's surface stress */
+	char fit_source[128], circle_source[128]; /* where the fitted curves came from */
 };
 
 /* --- paths, JSON access, data files (common.c) --- */

@@ -99,8 +99,7 @@ static HYPRE_IJVector vector_new(size_t n)
 	return v;
 }
 
-int amg_setup(struct amg **hp, size_t n, const int *p, const int *i, const double *x,
-	      struct mpf_error *err)
+int amg_setup(struct amg **hp, size_t n, const int *p, const int *i, const double *x, struct mpf_error *err)
 {
 	if (!hypre_on)
 		return mpf_fail(err, MPF_EUNSUPPORTED, "amg: hypre not started (main calls amg_start)");
@@ -161,10 +160,10 @@ int amg_setup(struct amg **hp, size_t n, const int *p, const int *i, const doubl
 	HYPRE_BoomerAMGSetPrintLevel(h->prec, 0);
 	HYPRE_BoomerAMGSetMaxIter(h->prec, 1);
 	HYPRE_BoomerAMGSetTol(h->prec, 0.0);
-	HYPRE_BoomerAMGSetCoarsenType(h->prec, 10);      /* HMIS */
-	HYPRE_BoomerAMGSetInterpType(h->prec, 6);        /* extended+i */
+	HYPRE_BoomerAMGSetCoarsenType(h->prec, 10); /* HMIS */
+	HYPRE_BoomerAMGSetInterpType(h->prec, 6);   /* extended+i */
 	HYPRE_BoomerAMGSetPMaxElmts(h->prec, 4);
-	HYPRE_BoomerAMGSetRelaxType(h->prec, 8);         /* l1-scaled symmetric Gauss-Seidel */
+	HYPRE_BoomerAMGSetRelaxType(h->prec, 8); /* l1-scaled symmetric Gauss-Seidel */
 	HYPRE_BoomerAMGSetStrongThreshold(h->prec, 0.25);
 	HYPRE_BoomerAMGSetAggNumLevels(h->prec, 1);
 	HYPRE_ParCSRPCGCreate(AMG_COMM, &h->pcg);

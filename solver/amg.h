@@ -24,8 +24,7 @@ int amg_started(void);
 
 /* Set up the hierarchy for the symmetric n x n matrix given by compressed
    columns (p, i, x) (equal to its compressed rows); *h is created on first use. */
-int amg_setup(struct amg **h, size_t n, const int *p, const int *i, const double *x,
-	      struct mpf_error *err);
+int amg_setup(struct amg **h, size_t n, const int *p, const int *i, const double *x, struct mpf_error *err);
 /* x = S^-1 b by AMG-preconditioned CG from x = 0 to the relative residual tol;
    returns 0, or MPF_ENOCONV when CG stops short. Adds its iterations to *iters. */
 int amg_solve(struct amg *h, const double *b, double *x, double tol, long *iters);

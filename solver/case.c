@@ -19,9 +19,9 @@ struct parse_ctx {
 	struct case_params *c;
 	const char *file;
 	struct mpf_error *err;
-	char msg[600];        /* first handler error, without its line */
+	char msg[600]; /* first handler error, without its line */
 	int have_msg, nested, depth, override;
-	unsigned char cleared[sizeof ((struct case_params *)0)->given];  /* --set: case_key_set's */
+	unsigned char cleared[sizeof((struct case_params *)0)->given]; /* --set: case_key_set's */
 };
 
 static int handler_error(struct parse_ctx *x, const char *name, const char *fmt, const char *detail)
@@ -49,7 +49,7 @@ static int handler(void *user, const char *section, const char *name, const char
 {
 	struct parse_ctx *x = user;
 	if (strcmp(section, "verify") == 0)
-		return 1;  /* the harness's section */
+		return 1; /* the harness's section */
 	if (section[0] && strcmp(section, "case") != 0)
 		return handler_error(x, name, "unknown section [%s] (use [case] or [verify])", section);
 	if (strcmp(name, "include") == 0) {
@@ -114,9 +114,12 @@ char *case_read_file(const char *path, char *why, size_t whylen)
 		snprintf(why, whylen, "cannot open '%s': %s", path, strerror(errno));
 	} else if (!S_ISREG(sb.st_mode)) {
 		snprintf(why, whylen, "'%s' is not a regular file (%s)", path,
-			 S_ISDIR(sb.st_mode) ? "a directory" : S_ISFIFO(sb.st_mode) ? "a FIFO" :
-			 S_ISCHR(sb.st_mode) ? "a character device" : S_ISBLK(sb.st_mode) ? "a block device" :
-			 S_ISSOCK(sb.st_mode) ? "a socket" : "a special file");
+			 S_ISDIR(sb.st_mode)    ? "a directory"
+			 : S_ISFIFO(sb.st_mode) ? "a FIFO"
+			 : S_ISCHR(sb.st_mode)  ? "a character device"
+			 : S_ISBLK(sb.st_mode)  ? "a block device"
+			 : S_ISSOCK(sb.st_mode) ? "a socket"
+						: "a special file");
 	} else if (sb.st_size > CASE_MAX_BYTES) {
 		snprintf(why, whylen, "'%s' is larger than %d bytes: not a case file", path, CASE_MAX_BYTES);
 	} else {
@@ -152,7 +155,8 @@ char *case_read_file(const char *path, char *why, size_t whylen)
 			}
 			n += (size_t)got;
 			if (n > CASE_MAX_BYTES) {
-				snprintf(why, whylen, "'%s' is larger than %d bytes: not a case file", path, CASE_MAX_BYTES);
+				snprintf(why, whylen, "'%s' is larger than %d bytes: not a case file", path,
+					 CASE_MAX_BYTES);
 				free(text);
 				text = NULL;
 				break;
@@ -211,8 +215,8 @@ int case_load_string(struct case_params *c, const char *text, const char *name, 
 	return st ? st : case_finish(c, name, err);
 }
 
-int case_load(struct case_params *c, const char *path, const char *const *overrides,
-	      int noverrides, struct mpf_error *err)
+int case_load(struct case_params *c, const char *path, const char *const *overrides, int noverrides,
+	      struct mpf_error *err)
 {
 	struct parse_ctx x = { .c = c, .err = err };
 	char why[300];
@@ -233,10 +237,14 @@ int case_load(struct case_params *c, const char *path, const char *const *overri
 		snprintf(value, sizeof value, "%s", eq + 1);
 		/* trim blanks around the key and value */
 		char *n0 = name, *v0 = value;
-		while (isspace((unsigned char)*n0)) n0++;
-		for (char *e = n0 + strlen(n0); e > n0 && isspace((unsigned char)e[-1]); ) *--e = 0;
-		while (isspace((unsigned char)*v0)) v0++;
-		for (char *e = v0 + strlen(v0); e > v0 && isspace((unsigned char)e[-1]); ) *--e = 0;
+		while (isspace((unsigned char)*n0))
+			n0++;
+		for (char *e = n0 + strlen(n0); e > n0 && isspace((unsigned char)e[-1]);)
+			*--e = 0;
+		while (isspace((unsigned char)*v0))
+			v0++;
+		for (char *e = v0 + strlen(v0); e > v0 && isspace((unsigned char)e[-1]);)
+			*--e = 0;
 		x.have_msg = 0;
 		if (!set_key(&x, n0, v0))
 			return mpf_fail(err, MPF_EINPUT, "--set '%s': %s", overrides[i], x.msg);

@@ -26,15 +26,15 @@ static const char *const hessians[] = { "analytic", "fd", NULL };
 static const char *const newtons[] = { "full", "linear", NULL };
 static const char *const watches[] = { "none", "p_mech", "stress", "level", NULL };
 
-#define POS 1   /* lower bound is strict: value > lo */
-#define MAX_RADIUS_L0 32   /* r_e / l0 and r_es / l0 at most */
-#define OFF(f) offsetof(struct case_params, f)
+#define POS           1  /* lower bound is strict: value > lo */
+#define MAX_RADIUS_L0 32 /* r_e / l0 and r_es / l0 at most */
+#define OFF(f)        offsetof(struct case_params, f)
 
 struct key {
 	const char *name;
 	enum ktype type;
 	size_t off;
-	int count;          /* numbers per value for K_VEC / K_SHAPE */
+	int count; /* numbers per value for K_VEC / K_SHAPE */
 	double lo, hi;
 	int strict;
 	const char *const *enums;
@@ -52,8 +52,10 @@ static const struct key keys[] = {
 	{ "re", K_DOUBLE, OFF(re), 1, 0, 1, POS, NULL, 1, "radius of the pressure and viscosity kernel, Eq. (3)" },
 	{ "res", K_DOUBLE, OFF(res), 1, 0, 1, POS, NULL, 1, "radius of the surface-tension kernel, Eq. (7)" },
 	{ "a", K_DOUBLE, OFF(a), 1, 0, 1e10, 0, NULL, 1, "surface-tension coefficient of Eq. (8)" },
-	{ "table1_kappa", K_DOUBLE, OFF(table1_kappa), 1, 0, 1e12, 0, NULL, 0, "value printed on Table 1's kappa row (100)" },
-	{ "table1_lambda", K_DOUBLE, OFF(table1_lambda), 1, 0, 1e12, 0, NULL, 0, "value printed on Table 1's lambda row (10000)" },
+	{ "table1_kappa", K_DOUBLE, OFF(table1_kappa), 1, 0, 1e12, 0, NULL, 0,
+	  "value printed on Table 1's kappa row (100)" },
+	{ "table1_lambda", K_DOUBLE, OFF(table1_lambda), 1, 0, 1e12, 0, NULL, 0,
+	  "value printed on Table 1's lambda row (10000)" },
 	{ "reading", K_ENUM, OFF(reading), 1, 0, 0, 0, readings, 0,
 	  "[choice] N: names kept (kappa = table1_lambda, lambda = table1_kappa); S: symbols kept" },
 	{ "kappa", K_DOUBLE, OFF(kappa), 1, 0, 1e12, 0, NULL, 0, "bulk modulus (overrides the reading)" },
@@ -61,13 +63,16 @@ static const struct key keys[] = {
 	/* [choice]s */
 	{ "integrator", K_ENUM, OFF(integrator), 1, 0, 0, 0, integrators, 0,
 	  "[choice] symplectic | implicit_strain (Gauss-Newton) | full_implicit" },
-	{ "strain_clip", K_ENUM, OFF(strain_clip), 1, 0, 0, 0, yesno, 0, "[choice] clip the strain to compression, kappa max(eps,0)" },
+	{ "strain_clip", K_ENUM, OFF(strain_clip), 1, 0, 0, 0, yesno, 0,
+	  "[choice] clip the strain to compression, kappa max(eps,0)" },
 	{ "ps_clip", K_ENUM, OFF(ps_clip), 1, 0, 0, 0, yesno, 0, "[choice] tension-only surface pressure, P_s <= 0" },
 	{ "ns0_self", K_ENUM, OFF(ns0_self), 1, 0, 0, 0, yesno, 0, "[choice] count the self term in rho_s and Ns0" },
-	{ "viscosity", K_ENUM, OFF(viscosity), 1, 0, 0, 0, viscosities, 0, "[choice] shear viscosity: central pairwise | vector Laplacian" },
+	{ "viscosity", K_ENUM, OFF(viscosity), 1, 0, 0, 0, viscosities, 0,
+	  "[choice] shear viscosity: central pairwise | vector Laplacian" },
 	{ "normalisation", K_ENUM, OFF(normalisation), 1, 0, 0, 0, norms, 0,
 	  "[choice] operator normalisation: M0 (exact) | N0 (paper's literal w = W/N0)" },
-	{ "surface_model", K_STRING, OFF(surface_model), 1, 0, 0, 0, NULL, 0, "surface-tension model from the registry (mpf --models)" },
+	{ "surface_model", K_STRING, OFF(surface_model), 1, 0, 0, 0, NULL, 0,
+	  "surface-tension model from the registry (mpf --models)" },
 	{ "pair_strength", K_DOUBLE, OFF(pair_strength), 1, 0, 1e12, 0, NULL, 0,
 	  "pairwise: C of T = -C (r - l0)(r - res) [force/length^2]; tm: s of T = -s cos(3 pi r / (2 res)) [force]; "
 	  "needed by both (mpf CASE --lattice-gamma: sigma per unit strength)" },
@@ -75,16 +80,19 @@ static const struct key keys[] = {
 	  "csf: surface tension sigma of F_i = sigma kappa_i n_i V (needed by csf)" },
 	{ "csf_threshold", K_DOUBLE, OFF(csf_threshold), 1, 0, 1e6, POS, NULL, 0,
 	  "csf: a particle's normal is valid where |n| > csf_threshold / res (default 0.2: the two outer layers of a lattice face)" },
-	{ "linear_solver", K_ENUM, OFF(linear_solver), 1, 0, 0, 0, solvers, 0, "cr (conjugate residual) | cg (conjugate gradient)" },
-	{ "preconditioner", K_ENUM, OFF(preconditioner), 1, 0, 0, 0, preconds, 0, 
+	{ "linear_solver", K_ENUM, OFF(linear_solver), 1, 0, 0, 0, solvers, 0,
+	  "cr (conjugate residual) | cg (conjugate gradient)" },
+	{ "preconditioner", K_ENUM, OFF(preconditioner), 1, 0, 0, 0, preconds, 0,
 	  "woodbury (exact A0^-1 by CHOLMOD) | woodbury_amg (the same, S^-1 by BoomerAMG-CG) | auto (by N) | block_jacobi (2x2) | none" },
 	{ "factorisation", K_ENUM, OFF(factorisation), 1, 0, 0, 0, factors, 0,
 	  "woodbury: CHOLMOD simplicial LDL' (no BLAS) | supernodal LL' (BLAS) | auto (supernodal from 10^4 particles with OpenBLAS)" },
 	{ "refactor_iterations", K_INT, OFF(refactor_iterations), 1, 0, 1e7, 0, NULL, 0,
 	  "symplectic step, woodbury: keep the factor while a solve takes at most this many iterations (0: a new factor every step; an older one costs ~100 times the iterations)" },
 	{ "tolerance", K_DOUBLE, OFF(tolerance), 1, 0, 1e-2, POS, NULL, 0, "relative residual of the implicit solve" },
-	{ "max_iterations", K_INT, OFF(max_iterations), 1, 1, 1e7, 0, NULL, 0, "iteration limit of the implicit solve" },
-	{ "newton_max", K_INT, OFF(newton_max), 1, 1, 100, 0, NULL, 0, "full_implicit: Newton steps per time step at most" },
+	{ "max_iterations", K_INT, OFF(max_iterations), 1, 1, 1e7, 0, NULL, 0,
+	  "iteration limit of the implicit solve" },
+	{ "newton_max", K_INT, OFF(newton_max), 1, 1, 100, 0, NULL, 0,
+	  "full_implicit: Newton steps per time step at most" },
 	{ "newton_tol", K_DOUBLE, OFF(newton_tol), 1, 0, 1, POS, NULL, 0, "full_implicit: Newton relative tolerance" },
 	{ "newton_eta", K_DOUBLE, OFF(newton_eta), 1, 0, 1, 0, NULL, 0,
 	  "full_implicit: largest forcing term of the inexact Newton steps (Eisenstat-Walker); 0: every linear solve to 0.1 newton_tol" },
@@ -105,25 +113,36 @@ static const struct key keys[] = {
 	/* physics */
 	{ "gravity", K_VEC, OFF(gravity), 2, -1e6, 1e6, 0, NULL, 0, "gravity vector gx gy [m/s^2]" },
 	/* geometry */
-	{ "fluid_disk", K_SHAPE, OFF(fluid_disk), 3, -1e6, 1e6, 0, NULL, 0, "cx cy R: lattice sites inside the disk are fluid (repeatable)" },
-	{ "fluid_rect", K_SHAPE, OFF(fluid_rect), 4, -1e6, 1e6, 0, NULL, 0, "x0 y0 x1 y1: sites in [x0,x1) x [y0,y1) are fluid (repeatable)" },
-	{ "wall_rect", K_SHAPE, OFF(wall_rect), 4, -1e6, 1e6, 0, NULL, 0, "x0 y0 x1 y1: sites in the rectangle are fixed wall (repeatable; wins over fluid)" },
-	{ "lattice_origin", K_VEC, OFF(lattice_origin), 2, -1e6, 1e6, 0, NULL, 0, "a site of the square lattice, in units of l0" },
+	{ "fluid_disk", K_SHAPE, OFF(fluid_disk), 3, -1e6, 1e6, 0, NULL, 0,
+	  "cx cy R: lattice sites inside the disk are fluid (repeatable)" },
+	{ "fluid_rect", K_SHAPE, OFF(fluid_rect), 4, -1e6, 1e6, 0, NULL, 0,
+	  "x0 y0 x1 y1: sites in [x0,x1) x [y0,y1) are fluid (repeatable)" },
+	{ "wall_rect", K_SHAPE, OFF(wall_rect), 4, -1e6, 1e6, 0, NULL, 0,
+	  "x0 y0 x1 y1: sites in the rectangle are fixed wall (repeatable; wins over fluid)" },
+	{ "lattice_origin", K_VEC, OFF(lattice_origin), 2, -1e6, 1e6, 0, NULL, 0,
+	  "a site of the square lattice, in units of l0" },
 	{ "lattice_angle", K_DOUBLE, OFF(lattice_angle), 1, -360, 360, 0, NULL, 0,
 	  "rotate the lattice by this angle [degrees] about the origin (e.g. 45: a film along (11))" },
 	{ "periodic_x", K_VEC, OFF(periodic_x), 2, -1e6, 1e6, 0, NULL, 0, "x0 x1: periodic in x with period x1 - x0" },
-	{ "domain", K_VEC, OFF(domain), 4, -1e6, 1e6, 0, NULL, 0, "x0 y0 x1 y1: a particle outside stops the run (default: initial extent + 100%)" },
+	{ "domain", K_VEC, OFF(domain), 4, -1e6, 1e6, 0, NULL, 0,
+	  "x0 y0 x1 y1: a particle outside stops the run (default: initial extent + 100%)" },
 	/* initial state */
-	{ "strain_rate", K_DOUBLE, OFF(strain_rate), 1, -1e6, 1e6, 0, NULL, 0, "initial u = rate (x - xc, -(y - yc)) about the fluid centroid" },
-	{ "omega", K_DOUBLE, OFF(omega), 1, -1e6, 1e6, 0, NULL, 0, "initial rigid rotation rate about the fluid centroid" },
-	{ "translate", K_VEC, OFF(translate), 2, -1e6, 1e6, 0, NULL, 0, "initial uniform velocity ux uy, added to the above" },
-	{ "jitter", K_DOUBLE, OFF(jitter), 1, 0, 0.5, 0, NULL, 0, "random displacement of fluid sites, uniform in [-j, j] l0 per axis" },
-	{ "perturb", K_DOUBLE, OFF(perturb), 1, 0, 0.5, 0, NULL, 0, "like jitter, for round-off-level realisations (e.g. 1e-9)" },
+	{ "strain_rate", K_DOUBLE, OFF(strain_rate), 1, -1e6, 1e6, 0, NULL, 0,
+	  "initial u = rate (x - xc, -(y - yc)) about the fluid centroid" },
+	{ "omega", K_DOUBLE, OFF(omega), 1, -1e6, 1e6, 0, NULL, 0,
+	  "initial rigid rotation rate about the fluid centroid" },
+	{ "translate", K_VEC, OFF(translate), 2, -1e6, 1e6, 0, NULL, 0,
+	  "initial uniform velocity ux uy, added to the above" },
+	{ "jitter", K_DOUBLE, OFF(jitter), 1, 0, 0.5, 0, NULL, 0,
+	  "random displacement of fluid sites, uniform in [-j, j] l0 per axis" },
+	{ "perturb", K_DOUBLE, OFF(perturb), 1, 0, 0.5, 0, NULL, 0,
+	  "like jitter, for round-off-level realisations (e.g. 1e-9)" },
 	{ "seed", K_LONG, OFF(seed), 1, 0, 9.2e18, 0, NULL, 0, "seed of jitter and perturb" },
 	/* run */
 	{ "t_end", K_DOUBLE, OFF(t_end), 1, 0, 1e9, POS, NULL, 1, "end time [s]" },
 	{ "output_every", K_DOUBLE, OFF(output_every), 1, 0, 1e9, POS, NULL, 0, "interval of series.csv rows [s]" },
-	{ "snapshot_every", K_DOUBLE, OFF(snapshot_every), 1, 0, 1e9, 0, NULL, 0, "interval of VTK snapshots [s]; 0: initial and final only" },
+	{ "snapshot_every", K_DOUBLE, OFF(snapshot_every), 1, 0, 1e9, 0, NULL, 0,
+	  "interval of VTK snapshots [s]; 0: initial and final only" },
 	{ "end_watch", K_ENUM, OFF(end_watch), 1, 0, 0, 0, watches, 0,
 	  "adaptive end of a static run: none (run to t_end) | p_mech (interior mechanical pressure) | "
 	  "stress (int p_yy - p_xx dA, a film's surface stress) | level (the fluid level of one column "
@@ -143,7 +162,7 @@ static const struct key keys[] = {
 #define NKEYS (sizeof keys / sizeof keys[0])
 
 /* the reader's per-key state (case.c: parse_ctx's cleared) is sized as given */
-_Static_assert(NKEYS <= sizeof ((struct case_params *)0)->given, "more keys than case_params.given holds");
+_Static_assert(NKEYS <= sizeof((struct case_params *)0)->given, "more keys than case_params.given holds");
 
 const char *case_integrator_name(int integ)
 {
@@ -288,7 +307,11 @@ int case_key_set(struct case_params *c, const char *name, const char *value, uns
 		*(int *)base = found;
 		break;
 	}
-	case K_DOUBLE: case K_INT: case K_LONG: case K_VEC: case K_SHAPE: {
+	case K_DOUBLE:
+	case K_INT:
+	case K_LONG:
+	case K_VEC:
+	case K_SHAPE: {
 		int cnt = (k->type == K_VEC || k->type == K_SHAPE) ? k->count : 1;
 		if (!parse_numbers(value, v, cnt)) {
 			char d[400];
@@ -344,11 +367,13 @@ int case_finish(struct case_params *c, const char *name, struct mpf_error *err)
 {
 	for (size_t k = 0; k < NKEYS; k++)
 		if (keys[k].required && !c->given[k])
-			return mpf_fail(err, MPF_EINPUT, "%s: missing required key '%s' (%s)", name, keys[k].name, keys[k].doc);
+			return mpf_fail(err, MPF_EINPUT, "%s: missing required key '%s' (%s)", name, keys[k].name,
+					keys[k].doc);
 	if (!given(c, "kappa") || !given(c, "lambda")) {
 		if (!given(c, "table1_kappa") || !given(c, "table1_lambda"))
 			return mpf_fail(err, MPF_EINPUT,
-					"%s: missing key 'table1_kappa'/'table1_lambda' (or both 'kappa' and 'lambda')", name);
+					"%s: missing key 'table1_kappa'/'table1_lambda' (or both 'kappa' and 'lambda')",
+					name);
 		/* docs/model.md, Table 1 as read: reading N keeps the names (bulk modulus 10000),
 		   reading S keeps the symbols (kappa = 100). */
 		double kap = c->reading == READING_N ? c->table1_lambda : c->table1_kappa;
@@ -361,28 +386,32 @@ int case_finish(struct case_params *c, const char *name, struct mpf_error *err)
 	if (c->fluid_disk.n + c->fluid_rect.n == 0)
 		return mpf_fail(err, MPF_EINPUT, "%s: no fluid: give at least one 'fluid_disk' or 'fluid_rect'", name);
 	if (c->res < c->re && c->a > 0)
-		fprintf(stderr, "%s: warning: res = %g < re = %g; the paper requires res > re (section 3)\n",
-			name, c->res, c->re);
+		fprintf(stderr, "%s: warning: res = %g < re = %g; the paper requires res > re (section 3)\n", name,
+			c->res, c->re);
 	if (given(c, "periodic_x") && !(c->periodic_x[1] > c->periodic_x[0]))
 		return mpf_fail(err, MPF_EINPUT, "%s: key 'periodic_x': need x1 > x0", name);
 	if (given(c, "domain") && !(c->domain[2] > c->domain[0] && c->domain[3] > c->domain[1]))
 		return mpf_fail(err, MPF_EINPUT, "%s: key 'domain': need x1 > x0 and y1 > y0", name);
 	/* the adaptive end needs a window of at least three samples that fits in the run twice */
 	if (c->end_watch && !(c->end_window >= 2 * c->output_every && c->settle_until + 2 * c->end_window <= c->t_end))
-		return mpf_fail(err, MPF_EINPUT, "%s: key 'end_window': with end_watch = %s it needs 2 output_every <= "
-				"end_window and settle_until + 2 end_window <= t_end (here %g, %g, %g)", name,
-				watches[c->end_watch], c->end_window, c->settle_until, c->t_end);
+		return mpf_fail(err, MPF_EINPUT,
+				"%s: key 'end_window': with end_watch = %s it needs 2 output_every <= "
+				"end_window and settle_until + 2 end_window <= t_end (here %g, %g, %g)",
+				name, watches[c->end_watch], c->end_window, c->settle_until, c->t_end);
 	/* the kernels' radii in spacings: their lattice sums and every particle's neighbour
 	   list grow as (r / l0)^2; Table 1 has 1.5 and 3.2. Far beyond (l0 overridden while
 	   r_e and r_es stay absolute) a run would take hours before its first step. */
 	if (c->l0 > 0 && (c->re / c->l0 > MAX_RADIUS_L0 || c->res / c->l0 > MAX_RADIUS_L0))
-		return mpf_fail(err, MPF_EINPUT, "%s: key 'l0': r_e = %g and r_es = %g are %.3g and %.3g spacings l0 = %g; "
-				"at most %d are allowed (Table 1: 1.5 and 3.2; r_e and r_es do not scale with l0)", name,
-				c->re, c->res, c->re / c->l0, c->res / c->l0, c->l0, MAX_RADIUS_L0);
+		return mpf_fail(err, MPF_EINPUT,
+				"%s: key 'l0': r_e = %g and r_es = %g are %.3g and %.3g spacings l0 = %g; "
+				"at most %d are allowed (Table 1: 1.5 and 3.2; r_e and r_es do not scale with l0)",
+				name, c->re, c->res, c->re / c->l0, c->res / c->l0, c->l0, MAX_RADIUS_L0);
 	if (c->end_watch == 3 && !(given(c, "end_columns") && given(c, "end_level_above") &&
-				    c->end_columns[1] > c->end_columns[0] && c->end_columns[3] > c->end_columns[2]))
-		return mpf_fail(err, MPF_EINPUT, "%s: key 'end_columns': end_watch = level needs end_columns = a0 a1 b0 b1 "
-				"(a1 > a0, b1 > b0) and end_level_above", name);
+				   c->end_columns[1] > c->end_columns[0] && c->end_columns[3] > c->end_columns[2]))
+		return mpf_fail(err, MPF_EINPUT,
+				"%s: key 'end_columns': end_watch = level needs end_columns = a0 a1 b0 b1 "
+				"(a1 > a0, b1 > b0) and end_level_above",
+				name);
 	return MPF_OK;
 }
 

@@ -47,7 +47,7 @@ void sim_virial(const struct sim *s, double v[3], double *pm)
 		for (size_t e = nl->start[i]; e < nl->start[i + 1]; e++) {
 			size_t j = (size_t)nl->j[e];
 			if (i >= P->nf && j >= P->nf)
-				continue;  /* wall-wall pairs carry no fluid stress */
+				continue; /* wall-wall pairs carry no fluid stress */
 			double r = nl->r[e], f = 0;
 			if (r < res)
 				f += cs * (P->ps[i] + P->ps[j]) * kernel_dws(r, res);

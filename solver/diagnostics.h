@@ -12,17 +12,17 @@ struct nlist;
 
 struct diag {
 	double t, ekin, ep, es, eg, dissipated, px, py, lz;
-	double rx, ry, rx_edge, ry_edge, xc, yc;  /* ry like rx; pi (rx^2 + ry^2) / 4 is the area of a uniform disk */
-	double vmax, dmin;            /* largest fluid speed; smallest pair distance / l0 */
-	double p_int, p_layer, p_all; /* mean pressure: interior, near-surface layer, all fluid */
-	double pm_int;                /* mean mechanical (virial) pressure over the interior */
+	double rx, ry, rx_edge, ry_edge, xc, yc; /* ry like rx; pi (rx^2 + ry^2) / 4 is the area of a uniform disk */
+	double vmax, dmin;                       /* largest fluid speed; smallest pair distance / l0 */
+	double p_int, p_layer, p_all;            /* mean pressure: interior, near-surface layer, all fluid */
+	double pm_int;                           /* mean mechanical (virial) pressure over the interior */
 	long n_int, n_surf;
 	double iters, resid;
 	/* area-integrated pressure tensor, int p_ab dA = sum_i m u_a u_b + sum_{i<j} (x_i - x_j)_a f_ij,b,
 	   f_ij the central pair force on i from j (surface, and the Eq. (6) pressure) */
 	double pixx, piyy, pixy;
 };
-void sim_flags(struct sim *s);   /* surface / interior flags */
+void sim_flags(struct sim *s); /* surface / interior flags */
 /* The flags of P from its rho_s: surface on fluid with rho_s < thr, interior on fluid
    with no surface particle closer than res (nl: pairs r < res at least); sim_flags,
    and the judge on another code's particles (verify/vv_peer.c) */

@@ -144,14 +144,14 @@ int eq_end_push(struct eq_end *e, double t, double y)
 		return 0;
 	if (isnan(e->t_settled)) {
 		if (window_settled(e))
-			e->t_settled = t;   /* the averaging window starts here */
+			e->t_settled = t; /* the averaging window starts here */
 		return 0;
 	}
 	if (t < e->t_settled + e->window - eps)
 		return 0;
 	if (window_settled(e))
 		return e->done = 1;
-	e->t_settled = NAN;         /* it did not hold over the averaging window: look again */
+	e->t_settled = NAN; /* it did not hold over the averaging window: look again */
 	return 0;
 }
 

@@ -10,7 +10,7 @@
 
 #include <stddef.h>
 
-#define EQ_DRIFT_SE 3.0
+#define EQ_DRIFT_SE  3.0
 #define EQ_DRIFT_REL 0.01
 /* Blocking uses a level only while it keeps this many blocks, so that the error of
    the error, 1 / sqrt(2 (nb - 1)), stays below about 18%. */
@@ -35,12 +35,12 @@ int eq_settled(double drift, double se, double mean);
    run ends at t_s + w when the criterion holds over the averaging window too, and
    otherwise looks again, window by window. The case's t_end is the longest it runs. */
 struct eq_end {
-	double window, start;      /* w [s]; earliest start of a window [s] */
-	size_t rows;               /* samples in a window: w / output interval + 1 */
+	double window, start; /* w [s]; earliest start of a window [s] */
+	size_t rows;          /* samples in a window: w / output interval + 1 */
 	double *t, *y;
 	size_t n, cap;
-	double t_settled;          /* start of the current averaging window (NaN: none) */
-	int done;                  /* the criterion held over the averaging window */
+	double t_settled; /* start of the current averaging window (NaN: none) */
+	int done;         /* the criterion held over the averaging window */
 };
 int eq_end_init(struct eq_end *e, double window, double interval, double start);
 /* Add the sample at time t; 1 when the run should end now, 0 to go on, -2 out of memory. */

@@ -79,10 +79,10 @@ static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_err
 	st = s->ls->solve(&A, s->rhs, s->vec, s->c.tolerance, s->c.max_iterations, s->work, &s->lres);
 	s->iters_total += s->lres.iterations;
 	if (st)
-		return mpf_fail(err, MPF_ENOCONV,
-				"step %ld, t = %.6g: %s did not reach the relative residual %g in %d iterations (reached %.3g)",
-				s->step + 1, s->t + dt, s->ls->name, s->c.tolerance, s->lres.iterations,
-				s->lres.residual);
+		return mpf_fail(
+			err, MPF_ENOCONV,
+			"step %ld, t = %.6g: %s did not reach the relative residual %g in %d iterations (reached %.3g)",
+			s->step + 1, s->t + dt, s->ls->name, s->c.tolerance, s->lres.iterations, s->lres.residual);
 	for (size_t i = 0; i < nf; i++) {
 		P->u[i] = s->vec[i];
 		P->v[i] = s->vec[n + i];
@@ -90,7 +90,7 @@ static int step_semi_implicit(struct sim *s, int implicit_strain, struct mpf_err
 	double t3 = omp_get_wtime();
 
 	/* 5: the pressure of Eq. (6) as the forces saw it, and the dissipated energy */
-	s->dissipated += dt * ops_dissipation_rate(s);  /* also fills P->div */
+	s->dissipated += dt * ops_dissipation_rate(s); /* also fills P->div */
 	for (size_t k = 0; k < n; k++)
 		P->p[k] -= s->lam[k] * P->div[k];
 	s->t += dt;
@@ -116,7 +116,8 @@ static int step_implicit_strain(struct sim *s, struct mpf_error *err)
 static const struct integrator integrators[] = {
 	{ "symplectic", "potentials explicit, dissipation implicit (SPD)", step_symplectic },
 	{ "implicit_strain", "strain linearised at the new positions, Gauss-Newton (SPD)", step_implicit_strain },
-	{ "full_implicit", "backward Euler with full Hessians (symmetric indefinite, CR)", integrator_full_implicit_step },
+	{ "full_implicit", "backward Euler with full Hessians (symmetric indefinite, CR)",
+	  integrator_full_implicit_step },
 };
 
 const struct integrator *integrator_get(int which)

@@ -39,11 +39,11 @@
 
 struct full {
 	struct sim *s;
-	double *X, *Y;              /* positions at which F_c and H are taken */
+	double *X, *Y; /* positions at which F_c and H are taken */
 	double *xn, *yn, *un, *vn;
-	double *pk, *ps;            /* strain and surface pressures at (X, Y) */
-	double *hk, *hs;            /* their derivatives: d pk / d n, d ps / d rho_s (0 where clipped) */
-	double *dk, *ds;            /* scratch of the Hessian product: the pressures' changes */
+	double *pk, *ps; /* strain and surface pressures at (X, Y) */
+	double *hk, *hs; /* their derivatives: d pk / d n, d ps / d rho_s (0 where clipped) */
+	double *dk, *ds; /* scratch of the Hessian product: the pressures' changes */
 	/* The pairs of particle i inside r_es at (X, Y), at entries nl->start[i] ..
 	   nl->start[i] + cnt[i] - 1: j, e_ij, Ws', W', and (fluid i, after the pressures)
 	   g = T_ij / r_ij and d2 = cs (ps_i + ps_j) Ws'' + cp (pk_i + pk_j) W''. */
@@ -51,10 +51,10 @@ struct full {
 	int *cj;
 	double *ex, *ey, *s1, *k1, *g, *d2;
 	size_t npairs;
-	int many;                   /* the surface model is the many-body one */
+	int many; /* the surface model is the many-body one */
 	/* a central pair model's T(r) and dT/dr (st->pair), or NULL */
 	double (*pair)(const struct sim *s, double r, double *dTdr, double *U);
-	double *fp, *fm, *tx, *ty;  /* force scratch of the finite-difference H v */
+	double *fp, *fm, *tx, *ty; /* force scratch of the finite-difference H v */
 };
 
 /* d^2 Ws / dr^2 = (12 q^2 - 4) / r_es^2 for q = r / r_es < 1 */
@@ -269,8 +269,8 @@ static int full_alloc(struct full *f, size_t n, size_t npairs)
 	/* once per step, not once per particle and force evaluation */
 	f->many = strcmp(f->s->st->name, "manybody") == 0;
 	f->pair = f->s->st->pair;
-	double **a[] = { &f->X, &f->Y, &f->xn, &f->yn, &f->un, &f->vn, &f->pk, &f->ps,
-			 &f->hk, &f->hs, &f->dk, &f->ds, &f->tx, &f->ty };
+	double **a[] = { &f->X,  &f->Y,  &f->xn, &f->yn, &f->un, &f->vn, &f->pk,
+			 &f->ps, &f->hk, &f->hs, &f->dk, &f->ds, &f->tx, &f->ty };
 	for (size_t k = 0; k < sizeof a / sizeof a[0]; k++)
 		if (!(*a[k] = calloc(n, sizeof(double))))
 			return 0;
@@ -280,9 +280,8 @@ static int full_alloc(struct full *f, size_t n, size_t npairs)
 
 static void full_free(struct full *f)
 {
-	double *a[] = { f->X, f->Y, f->xn, f->yn, f->un, f->vn, f->pk, f->ps, f->hk, f->hs,
-			f->dk, f->ds, f->tx, f->ty, f->ex, f->ey, f->s1, f->k1, f->g, f->d2,
-			f->fp, f->fm };
+	double *a[] = { f->X,  f->Y,  f->xn, f->yn, f->un, f->vn, f->pk, f->ps, f->hk, f->hs, f->dk,
+			f->ds, f->tx, f->ty, f->ex, f->ey, f->s1, f->k1, f->g,  f->d2, f->fp, f->fm };
 	for (size_t k = 0; k < sizeof a / sizeof a[0]; k++)
 		free(a[k]);
 	free(f->cj);
@@ -467,8 +466,10 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 		if (st && lr.residual > 1e-3) {
 			free(U);
 			full_free(&f);
-			return mpf_fail(err, MPF_ENOCONV, "step %ld, t = %.6g: full_implicit: %s reached only %.3g in %d iterations (Newton step %d)",
-					s->step + 1, s->t + dt, s->ls->name, lr.residual, lr.iterations, it + 1);
+			return mpf_fail(
+				err, MPF_ENOCONV,
+				"step %ld, t = %.6g: full_implicit: %s reached only %.3g in %d iterations (Newton step %d)",
+				s->step + 1, s->t + dt, s->ls->name, lr.residual, lr.iterations, it + 1);
 		}
 		for (size_t i = 0; i < 2 * n; i++)
 			U[i] += du[i];
@@ -482,8 +483,10 @@ int integrator_full_implicit_step(struct sim *s, struct mpf_error *err)
 	if (rnorm > accept) {
 		free(U);
 		full_free(&f);
-		return mpf_fail(err, MPF_ENOCONV, "step %ld, t = %.6g: full_implicit: Newton reached only %.3g in %d steps (%s %g)",
-				s->step + 1, s->t + dt, rnorm, s->c.newton_max, linear ? "newton_accept" : "newton_tol", accept);
+		return mpf_fail(err, MPF_ENOCONV,
+				"step %ld, t = %.6g: full_implicit: Newton reached only %.3g in %d steps (%s %g)",
+				s->step + 1, s->t + dt, rnorm, s->c.newton_max, linear ? "newton_accept" : "newton_tol",
+				accept);
 	}
 	double t2 = omp_get_wtime();
 	/* the dissipation at the operator of the step, then the new state */

@@ -18,12 +18,20 @@ double kernel_lattice_sum(double l0, double rc, double (*f)(double r, void *ctx)
 	return s;
 }
 
-static double sum_w(double r, void *ctx) { return kernel_w(r, *(double *)ctx); }
-static double sum_rdw(double r, void *ctx) { return -r * kernel_dw(r, *(double *)ctx); }
-static double sum_ws(double r, void *ctx) { return kernel_ws(r, *(double *)ctx); }
+static double sum_w(double r, void *ctx)
+{
+	return kernel_w(r, *(double *)ctx);
+}
+static double sum_rdw(double r, void *ctx)
+{
+	return -r * kernel_dw(r, *(double *)ctx);
+}
+static double sum_ws(double r, void *ctx)
+{
+	return kernel_ws(r, *(double *)ctx);
+}
 
-void kernel_init(struct kernel *k, double l0, double re, double res, double rho0,
-		 enum kernel_norm norm, int ns0_self)
+void kernel_init(struct kernel *k, double l0, double re, double res, double rho0, enum kernel_norm norm, int ns0_self)
 {
 	k->l0 = l0;
 	k->re = re;

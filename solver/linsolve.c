@@ -38,8 +38,8 @@ static void precond(const struct linop *A, const double *r, double *z)
 }
 
 /* r = b - A x and its relative norm; 1 when x already meets tol (or b = 0). */
-static int initial_residual(const struct linop *A, const double *b, double *x, double *r, double tol,
-			    double *bn, struct linsolve_result *res)
+static int initial_residual(const struct linop *A, const double *b, double *x, double *r, double tol, double *bn,
+			    struct linsolve_result *res)
 {
 	size_t n = A->n;
 	*bn = sqrt(linsolve_dot(b, b, n));
@@ -65,8 +65,8 @@ static int initial_residual(const struct linop *A, const double *b, double *x, d
    one operator and two preconditioner applications. A solve to a loose tolerance
    (tol >= A->recurrence_tol, the inexact Newton steps of full_implicit) uses the
    recurrence and one preconditioner application per iteration. */
-static int solve_cr(const struct linop *A, const double *b, double *x, double tol, int maxit,
-		    double *w, struct linsolve_result *res)
+static int solve_cr(const struct linop *A, const double *b, double *x, double tol, int maxit, double *w,
+		    struct linsolve_result *res)
 {
 	size_t n = A->n;
 	double *r = w, *z = w + n, *Az = w + 2 * n, *p = w + 3 * n, *Ap = w + 4 * n, *q = w + 5 * n, bn;
@@ -112,8 +112,8 @@ static int solve_cr(const struct linop *A, const double *b, double *x, double to
 	return MPF_ENOCONV;
 }
 
-static int solve_cg(const struct linop *A, const double *b, double *x, double tol, int maxit,
-		    double *w, struct linsolve_result *res)
+static int solve_cg(const struct linop *A, const double *b, double *x, double tol, int maxit, double *w,
+		    struct linsolve_result *res)
 {
 	size_t n = A->n;
 	double *r = w, *z = w + n, *p = w + 2 * n, *Ap = w + 3 * n, bn;
@@ -126,7 +126,7 @@ static int solve_cg(const struct linop *A, const double *b, double *x, double to
 		A->apply(A->ctx, p, Ap);
 		double den = linsolve_dot(p, Ap, n);
 		if (!(den > 0.0))
-			return MPF_ENOCONV;  /* CG needs a positive definite operator */
+			return MPF_ENOCONV; /* CG needs a positive definite operator */
 		double alpha = rz / den;
 #pragma omp parallel for schedule(static)
 		for (size_t i = 0; i < n; i++) {
@@ -148,9 +148,7 @@ static int solve_cg(const struct linop *A, const double *b, double *x, double to
 	return MPF_ENOCONV;
 }
 
-const struct linsolve_method linsolve_cr = {
-	"cr", "preconditioned conjugate residual (symmetric, possibly indefinite)", 6, solve_cr
-};
-const struct linsolve_method linsolve_cg = {
-	"cg", "preconditioned conjugate gradient (symmetric positive definite)", 4, solve_cg
-};
+const struct linsolve_method linsolve_cr = { "cr", "preconditioned conjugate residual (symmetric, possibly indefinite)",
+					     6, solve_cr };
+const struct linsolve_method linsolve_cg = { "cg", "preconditioned conjugate gradient (symmetric positive definite)", 4,
+					     solve_cg };

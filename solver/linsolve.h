@@ -12,8 +12,8 @@
 
 struct linop {
 	size_t n;
-	void (*apply)(void *ctx, const double *x, double *y);      /* y = A x */
-	void (*precond)(void *ctx, const double *r, double *z);    /* z = M^-1 r; NULL: identity */
+	void (*apply)(void *ctx, const double *x, double *y);   /* y = A x */
+	void (*precond)(void *ctx, const double *r, double *z); /* z = M^-1 r; NULL: identity */
 	void *ctx;
 	/* CR only: below this relative tolerance z = M^-1 r is recomputed each iteration
 	   (one more preconditioner application); at or above it the recurrence
@@ -23,15 +23,15 @@ struct linop {
 
 struct linsolve_result {
 	int iterations;
-	double residual;   /* final ||b - A x|| / ||b|| (recursive residual) */
+	double residual; /* final ||b - A x|| / ||b|| (recursive residual) */
 };
 
 struct linsolve_method {
 	const char *name;
 	const char *doc;
-	size_t nwork;      /* work vectors of length n */
-	int (*solve)(const struct linop *A, const double *b, double *x, double tol, int maxit,
-		     double *work, struct linsolve_result *res);
+	size_t nwork; /* work vectors of length n */
+	int (*solve)(const struct linop *A, const double *b, double *x, double tol, int maxit, double *work,
+		     struct linsolve_result *res);
 };
 
 extern const struct linsolve_method linsolve_cr, linsolve_cg;

@@ -96,13 +96,13 @@ static void json_string(FILE *f, const char *s)
 }
 
 struct run_end {
-	const char *watch;         /* end_watch, NULL: none */
+	const char *watch; /* end_watch, NULL: none */
 	int settled;
-	double t_settled;          /* start of the averaging window */
+	double t_settled; /* start of the averaging window */
 };
 
-static void write_run_json(const char *dir, const struct sim *s, const char *casefile, int status,
-			   const char *msg, double wall, double dt_limit, const struct run_end *re)
+static void write_run_json(const char *dir, const struct sim *s, const char *casefile, int status, const char *msg,
+			   double wall, double dt_limit, const struct run_end *re)
 {
 	char path[4096];
 	snprintf(path, sizeof path, "%s/run.json", dir);
@@ -117,7 +117,8 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 	json_string(f, s->c.name);
 	fprintf(f, ",\n  \"status\": \"%s\",\n  \"message\": ", status ? "failed" : "ok");
 	json_string(f, msg);
-	fprintf(f, ",\n  \"wall_s\": %.4f,\n  \"particles\": %zu,\n  \"fluid\": %zu,\n  \"steps\": %ld,\n"
+	fprintf(f,
+		",\n  \"wall_s\": %.4f,\n  \"particles\": %zu,\n  \"fluid\": %zu,\n  \"steps\": %ld,\n"
 		"  \"t\": %.9g,\n  \"threads\": %d,\n",
 		wall, s->P.n, s->P.nf, s->step, s->t, omp_get_max_threads());
 	if (re->watch) {
@@ -127,20 +128,19 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 			fprintf(f, "%.9g,\n", re->t_settled);
 		else
 			fprintf(f, "null,\n");
-	}
-	else
+	} else
 		fprintf(f, "  \"end\": \"t_end\",\n");
 	fprintf(f, "  \"us_per_particle_step\": %.5g,\n  \"mean_iterations\": %.5g,\n",
 		s->step ? 1e6 * tot / ((double)s->step * s->P.nf) : 0.0,
 		s->step ? (double)s->iters_total / s->step : 0.0);
 	fprintf(f, "  \"time_share\": {\"neighbour\": %.4f, \"forces\": %.4f, \"solve\": %.4f},\n",
-		tot > 0 ? s->tm.neighbour / tot : 0, tot > 0 ? s->tm.forces / tot : 0,
-		tot > 0 ? s->tm.solve / tot : 0);
+		tot > 0 ? s->tm.neighbour / tot : 0, tot > 0 ? s->tm.forces / tot : 0, tot > 0 ? s->tm.solve / tot : 0);
 	{
 		/* milliseconds per step of each part (struct timing) */
-		double k = s->step ? 1e3 / s->step : 0.0, pre = s->tm.assembly + s->tm.analysis +
-			   s->tm.factorisation + s->tm.triangular;
-		fprintf(f, "  \"ms_per_step\": {\"total\": %.4g, \"neighbour_search\": %.4g, \"fields\": %.4g, "
+		double k = s->step ? 1e3 / s->step : 0.0,
+		       pre = s->tm.assembly + s->tm.analysis + s->tm.factorisation + s->tm.triangular;
+		fprintf(f,
+			"  \"ms_per_step\": {\"total\": %.4g, \"neighbour_search\": %.4g, \"fields\": %.4g, "
 			"\"forces\": %.4g, \"assembly\": %.4g, \"analysis\": %.4g, \"factorisation\": %.4g, "
 			"\"triangular_solves\": %.4g, \"krylov\": %.4g},\n",
 			k * tot, k * s->tm.search, k * (s->tm.neighbour - s->tm.search), k * s->tm.forces,
@@ -150,13 +150,16 @@ static void write_run_json(const char *dir, const struct sim *s, const char *cas
 	}
 	fprintf(f, "  \"preconditioner\": \"%s\",\n", precond_name(s->precond));
 	fprintf(f, "  \"preconditioner_factorisations\": %ld,\n", woodbury_factorisations(s->pc));
-	fprintf(f, "  \"factorisation\": \"%s\",\n  \"blas\": \"%s\",\n", precond_factor_name(s->precond, s->factor), precond_blas());
+	fprintf(f, "  \"factorisation\": \"%s\",\n  \"blas\": \"%s\",\n", precond_factor_name(s->precond, s->factor),
+		precond_blas());
 	fprintf(f, "  \"inner_iterations\": %.4g,\n", woodbury_inner_iterations(s->pc));
 	if (s->c.integrator == INTEG_FULL_IMPLICIT)
-		fprintf(f, "  \"newton\": \"%s\",\n  \"newton_steps_per_step\": %.5g,\n  \"newton_residual_max\": %.4g,\n",
+		fprintf(f,
+			"  \"newton\": \"%s\",\n  \"newton_steps_per_step\": %.5g,\n  \"newton_residual_max\": %.4g,\n",
 			s->c.newton == NEWTON_LINEAR ? "linear" : "full",
 			s->step ? (double)s->newton_total / s->step : 0.0, s->residual_max);
-	fprintf(f, "  \"N0\": %.12g,\n  \"M0\": %.12g,\n  \"Ns0\": %.12g,\n  \"Cn\": %.12g,\n"
+	fprintf(f,
+		"  \"N0\": %.12g,\n  \"M0\": %.12g,\n  \"Ns0\": %.12g,\n  \"Cn\": %.12g,\n"
 		"  \"kappa\": %.12g,\n  \"lambda\": %.12g,\n  \"rho0\": %.12g,\n  \"dt_limit_surface\": %.6g,\n",
 		s->k.N0, s->k.M0, s->k.Ns0, s->k.Cn, s->c.kappa, s->c.lambda, s->k.rho0, dt_limit);
 	fprintf(f, "  \"integrator\": \"%s\",\n  \"surface_model\": \"%s\",\n  \"linear_solver\": \"%s\"\n}\n",
@@ -318,9 +321,9 @@ int main(int argc, char **argv)
 			iters_at_row = s.iters_total;
 			output_series_row(series, &d);
 			if (watch) {
-				double y = watch == 1 ? d.pm_int
-					 : watch == 2 ? d.piyy - d.pixx
-						      : sim_level_difference(&s, c.end_columns, c.end_level_above);
+				double y = watch == 1   ? d.pm_int
+					   : watch == 2 ? d.piyy - d.pixx
+							: sim_level_difference(&s, c.end_columns, c.end_level_above);
 				int e = eq_end_push(&ee, d.t, y);
 				if (e < 0)
 					st = mpf_fail(&err, MPF_ENOMEM, "out of memory (end_watch)");
@@ -356,7 +359,8 @@ int main(int argc, char **argv)
 	output_vtk(&s, path, &e2);
 	double wall = omp_get_wtime() - w0;
 	/* how the run ended: at t_end, or settled by end_watch (its averaging window) */
-	struct run_end re = { .watch = watch ? case_enum_name("end_watch", watch) : NULL, .settled = ended,
+	struct run_end re = { .watch = watch ? case_enum_name("end_watch", watch) : NULL,
+			      .settled = ended,
 			      .t_settled = watch && ended ? ee.t_settled : NAN };
 	write_run_json(out, &s, casefile, st, st ? err.msg : "", wall, dtl, &re);
 	if (watch)

@@ -73,8 +73,8 @@ struct grid {
 	int ncx, ncy, periodic;
 };
 
-static int grid_make(struct grid *g, const struct particles *P, double rc,
-		     const struct periodic *pb, struct mpf_error *err)
+static int grid_make(struct grid *g, const struct particles *P, double rc, const struct periodic *pb,
+		     struct mpf_error *err)
 {
 	double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
 	for (size_t i = 0; i < P->n; i++) {
@@ -89,8 +89,8 @@ static int grid_make(struct grid *g, const struct particles *P, double rc,
 	if (g->periodic) {
 		g->ncx = (int)floor(pb->lx / rc);
 		if (g->ncx < 3)
-			return mpf_fail(err, MPF_EINPUT,
-					"periodic length %g must be at least 3 cut-off radii (%g)", pb->lx, rc);
+			return mpf_fail(err, MPF_EINPUT, "periodic length %g must be at least 3 cut-off radii (%g)",
+					pb->lx, rc);
 		g->x0 = pb->x0;
 		g->lx = pb->lx;
 		g->hx = pb->lx / g->ncx;
@@ -103,8 +103,8 @@ static int grid_make(struct grid *g, const struct particles *P, double rc,
 	g->y0 = ymin;
 	g->hy = rc;
 	if ((double)g->ncx * g->ncy > 5e7)
-		return mpf_fail(err, MPF_EDOMAIN, "neighbour search: domain of %d x %d cells is too large",
-				g->ncx, g->ncy);
+		return mpf_fail(err, MPF_EDOMAIN, "neighbour search: domain of %d x %d cells is too large", g->ncx,
+				g->ncy);
 	return MPF_OK;
 }
 
@@ -128,8 +128,8 @@ static inline int grid_cy(const struct grid *g, double y)
 
 /* Visit the neighbours of i in a fixed order (cells, then particle index within a
    cell), so that the list does not depend on the thread count. fill == 0 counts. */
-static size_t visit(const struct nlist *nl, const struct grid *g, const struct particles *P,
-		    double rc2, const struct periodic *pb, size_t i, int fill, size_t at)
+static size_t visit(const struct nlist *nl, const struct grid *g, const struct particles *P, double rc2,
+		    const struct periodic *pb, size_t i, int fill, size_t at)
 {
 	int c = nl->pcell[i];
 	int cx = c % g->ncx, cy = c / g->ncx;
@@ -167,8 +167,8 @@ static size_t visit(const struct nlist *nl, const struct grid *g, const struct p
 	return m;
 }
 
-int nlist_build(struct nlist *nl, const struct particles *P, double rc,
-		const struct periodic *pb, struct mpf_error *err)
+int nlist_build(struct nlist *nl, const struct particles *P, double rc, const struct periodic *pb,
+		struct mpf_error *err)
 {
 	struct grid g;
 	int st = grid_make(&g, P, rc, pb, err);
@@ -185,7 +185,7 @@ int nlist_build(struct nlist *nl, const struct particles *P, double rc,
 	nl->ncy = g.ncy;
 	nl->rc = rc;
 	nl->n = n;
-	nl->skin = -1.0;  /* not a Verlet list until nlist_refresh says so */
+	nl->skin = -1.0; /* not a Verlet list until nlist_refresh says so */
 
 	/* stable counting sort of particles into cells */
 	memset(nl->cell_start, 0, (ncell + 1) * sizeof(size_t));
@@ -216,12 +216,12 @@ int nlist_build(struct nlist *nl, const struct particles *P, double rc,
 	return MPF_OK;
 }
 
-int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin,
-		  const struct periodic *pb, struct mpf_error *err)
+int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double skin, const struct periodic *pb,
+		  struct mpf_error *err)
 {
 	size_t n = P->n;
-	int rebuild = !nl->start || nl->n != n || nl->nref != n || nl->skin != skin ||
-		      nl->rc != rc + skin || skin <= 0.0;
+	int rebuild = !nl->start || nl->n != n || nl->nref != n || nl->skin != skin || nl->rc != rc + skin ||
+		      skin <= 0.0;
 	if (!rebuild) {
 		/* the largest displacement since the build, squared */
 		double lim = 0.5 * skin, d2 = 0.0;
@@ -262,8 +262,8 @@ int nlist_refresh(struct nlist *nl, const struct particles *P, double rc, double
 	return MPF_OK;
 }
 
-int nlist_build_brute(struct nlist *nl, const struct particles *P, double rc,
-		      const struct periodic *pb, struct mpf_error *err)
+int nlist_build_brute(struct nlist *nl, const struct particles *P, double rc, const struct periodic *pb,
+		      struct mpf_error *err)
 {
 	size_t n = P->n, m = 0;
 	double rc2 = rc * rc;

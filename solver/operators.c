@@ -120,8 +120,8 @@ void ops_pressure_force(const struct sim *s, const double *f, double *fx, double
 }
 
 /* The shear-viscous pair term of the central or the vector form, added to (bx, by). */
-static inline void shear_pair(const struct pairs *op, size_t e, double du, double dv, int central,
-			      double *bx, double *by)
+static inline void shear_pair(const struct pairs *op, size_t e, double du, double dv, int central, double *bx,
+			      double *by)
 {
 	if (central) {
 		double pr = (du * op->ex[e] + dv * op->ey[e]) * op->q[e];
@@ -285,7 +285,7 @@ double ops_dissipation_rate(struct sim *s)
 	for (size_t k = 0; k < n; k++)
 		sum += P->div[k] * P->div[k];
 	sum *= s->k.V * s->lambda;
-	if (s->drag > 0.0)  /* the settling drag's 2 D = c m |u|^2 */
+	if (s->drag > 0.0) /* the settling drag's 2 D = c m |u|^2 */
 		for (size_t i = 0; i < P->nf; i++)
 			sum += s->drag * s->k.m * (P->u[i] * P->u[i] + P->v[i] * P->v[i]);
 	if (s->c.mu != 0.0) {

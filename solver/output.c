@@ -61,7 +61,9 @@ void output_discard(struct output_file *o)
 void output_series_header(FILE *f)
 {
 	const char *sep = "";
-#define HEAD(c) fprintf(f, "%s%s", sep, #c); sep = ",";
+#define HEAD(c)                      \
+	fprintf(f, "%s%s", sep, #c); \
+	sep = ",";
 	SERIES_COLUMNS(HEAD)
 #undef HEAD
 	fprintf(f, ",emech,etotal,n_int,n_surf\n");
@@ -70,7 +72,9 @@ void output_series_header(FILE *f)
 void output_series_row(FILE *f, const struct diag *d)
 {
 	const char *sep = "";
-#define ROW(c) fprintf(f, "%s%.12g", sep, (double)d->c); sep = ",";
+#define ROW(c)                                    \
+	fprintf(f, "%s%.12g", sep, (double)d->c); \
+	sep = ",";
 	SERIES_COLUMNS(ROW)
 #undef ROW
 	double emech = d->ekin + d->ep + d->es + d->eg;
@@ -100,8 +104,8 @@ int output_vtk(const struct sim *s, const char *path, struct mpf_error *err)
 		return MPF_EIO;
 	FILE *f = o.f;
 	size_t n = P->n;
-	fprintf(f, "# vtk DataFile Version 3.0\nmpf snapshot t=%.6f step=%ld case=%s\nASCII\nDATASET POLYDATA\n",
-		s->t, s->step, s->c.name);
+	fprintf(f, "# vtk DataFile Version 3.0\nmpf snapshot t=%.6f step=%ld case=%s\nASCII\nDATASET POLYDATA\n", s->t,
+		s->step, s->c.name);
 	fprintf(f, "POINTS %zu double\n", n);
 	for (size_t i = 0; i < n; i++)
 		fprintf(f, "%.12g %.12g 0\n", P->x[i], P->y[i]);

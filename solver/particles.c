@@ -7,7 +7,7 @@
 #include "status.h"
 
 #define DOUBLE_FIELDS(X) X(x) X(y) X(u) X(v) X(nd) X(eps) X(div) X(p) X(rhos) X(ps) X(es) X(pm) X(nx) X(ny) X(curv)
-#define INT_FIELDS(X) X(type) X(surface) X(interior)
+#define INT_FIELDS(X)    X(type) X(surface) X(interior)
 
 int particles_alloc(struct particles *P, size_t cap)
 {
@@ -29,7 +29,9 @@ int particles_alloc(struct particles *P, size_t cap)
 
 void particles_free(struct particles *P)
 {
-#define FREE(f) free(P->f); P->f = NULL;
+#define FREE(f)     \
+	free(P->f); \
+	P->f = NULL;
 	DOUBLE_FIELDS(FREE)
 	INT_FIELDS(FREE)
 #undef FREE
@@ -40,7 +42,15 @@ static int particles_grow(struct particles *P)
 {
 	size_t cap = P->cap * 2;
 	int ok = 1;
-#define GROW(f) { void *q = realloc(P->f, cap * sizeof *P->f); if (q) { P->f = q; memset(P->f + P->cap, 0, (cap - P->cap) * sizeof *P->f); } else ok = 0; }
+#define GROW(f)                                                                  \
+	{                                                                        \
+		void *q = realloc(P->f, cap * sizeof *P->f);                     \
+		if (q) {                                                         \
+			P->f = q;                                                \
+			memset(P->f + P->cap, 0, (cap - P->cap) * sizeof *P->f); \
+		} else                                                           \
+			ok = 0;                                                  \
+	}
 	DOUBLE_FIELDS(GROW)
 	INT_FIELDS(GROW)
 #undef GROW

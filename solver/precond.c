@@ -18,10 +18,10 @@ extern char *openblas_get_corename(void) __attribute__((weak));
 
 struct woodbury {
 	cholmod_common cm;
-	int amg;               /* S^-1 by AMG-preconditioned CG instead of CHOLMOD */
-	cholmod_sparse *C;     /* n x 2 nf */
-	cholmod_factor *L;     /* of alpha I + C C^T */
-	cholmod_sparse *S;     /* alpha I + C C^T, for AMG */
+	int amg;           /* S^-1 by AMG-preconditioned CG instead of CHOLMOD */
+	cholmod_sparse *C; /* n x 2 nf */
+	cholmod_factor *L; /* of alpha I + C C^T */
+	cholmod_sparse *S; /* alpha I + C C^T, for AMG */
 	struct amg *h;
 	cholmod_dense *rr, *y, *w, *t, *Ywork, *Ework;
 	size_t n, nf;
@@ -282,7 +282,8 @@ int precond_resolve(int preconditioner, size_t nf, int full, int supernodal)
 	if (preconditioner != PRECOND_AUTO)
 		return preconditioner;
 	size_t cross = supernodal ? PRECOND_AUTO_CROSSOVER_SUPERNODAL
-				  : full ? PRECOND_AUTO_CROSSOVER_FULL : PRECOND_AUTO_CROSSOVER;
+		       : full     ? PRECOND_AUTO_CROSSOVER_FULL
+				  : PRECOND_AUTO_CROSSOVER;
 	return nf < cross ? PRECOND_WOODBURY : PRECOND_WOODBURY_AMG;
 }
 

@@ -66,8 +66,8 @@ double woodbury_inner_iterations(const struct woodbury *w);
    ratio 3.3, 2.9, 2.7. So with the supernodal factorisation auto switches to AMG only
    at PRECOND_AUTO_CROSSOVER_SUPERNODAL, for memory and not for speed: a factor of about
    2.4e8 nonzeros at 10^6 particles (AMD's 2.0e7 at 10^5, grown like N log N), 2 to 3 GB. */
-#define PRECOND_AUTO_CROSSOVER 30000
-#define PRECOND_AUTO_CROSSOVER_FULL 600000
+#define PRECOND_AUTO_CROSSOVER            30000
+#define PRECOND_AUTO_CROSSOVER_FULL       600000
 #define PRECOND_AUTO_CROSSOVER_SUPERNODAL 1000000
 /* full: the case runs the full-implicit step; supernodal: its factorisation
    (factor_resolve) is supernodal */

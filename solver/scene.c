@@ -91,9 +91,10 @@ int scene_build(struct particles *P, const struct case_params *c, struct mpf_err
 	double l0 = c->l0, tol = 1e-6 * l0;
 	double np, need = scene_memory(c, &np), have = memory_limit();
 	if (need > have)
-		return mpf_fail(err, MPF_EINPUT, "scene: about %.3g particles (l0 = %g) need about %.3g GB, more than the "
-				"%.3g GB this machine has (MPF_MEMORY_LIMIT): refused before any is made", np, l0,
-				need / 1e9, have / 1e9);
+		return mpf_fail(err, MPF_EINPUT,
+				"scene: about %.3g particles (l0 = %g) need about %.3g GB, more than the "
+				"%.3g GB this machine has (MPF_MEMORY_LIMIT): refused before any is made",
+				np, l0, need / 1e9, have / 1e9);
 	double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
 	for (int k = 0; k < c->fluid_disk.n; k++) {
 		const double *d = c->fluid_disk.v[k];
@@ -135,7 +136,8 @@ int scene_build(struct particles *P, const struct case_params *c, struct mpf_err
 	for (int pass = PARTICLE_FLUID; pass <= PARTICLE_WALL; pass++)
 		for (long j = j0; j <= j1; j++)
 			for (long i = i0; i <= i1; i++) {
-				double x = (cs * (i + ox) - sn * (j + oy)) * l0, y = (sn * (i + ox) + cs * (j + oy)) * l0;
+				double x = (cs * (i + ox) - sn * (j + oy)) * l0,
+				       y = (sn * (i + ox) + cs * (j + oy)) * l0;
 				if (site_kind(c, x, y, tol) != pass)
 					continue;
 				/* periodic: one site per image, from the half-open period window */

@@ -63,15 +63,15 @@ static int sim_check_state(struct sim *s, struct mpf_error *err)
 	const struct particles *P = &s->P;
 	for (size_t i = 0; i < P->nf; i++) {
 		if (!isfinite(P->x[i]) || !isfinite(P->y[i]) || !isfinite(P->u[i]) || !isfinite(P->v[i]))
-			return mpf_fail(err, MPF_ENAN, "step %ld, t = %.6g: particle %zu has a non-finite %s",
-					s->step, s->t, i,
-					!isfinite(P->x[i]) || !isfinite(P->y[i]) ? "position" : "velocity");
+			return mpf_fail(err, MPF_ENAN, "step %ld, t = %.6g: particle %zu has a non-finite %s", s->step,
+					s->t, i, !isfinite(P->x[i]) || !isfinite(P->y[i]) ? "position" : "velocity");
 		int outx = !s->pb.on && (P->x[i] < s->domain[0] || P->x[i] > s->domain[2]);
 		if (outx || P->y[i] < s->domain[1] || P->y[i] > s->domain[3])
-			return mpf_fail(err, MPF_EDOMAIN,
-					"step %ld, t = %.6g: particle %zu left the domain [%g, %g] x [%g, %g] at (%g, %g)",
-					s->step, s->t, i, s->domain[0], s->domain[2], s->domain[1], s->domain[3],
-					P->x[i], P->y[i]);
+			return mpf_fail(
+				err, MPF_EDOMAIN,
+				"step %ld, t = %.6g: particle %zu left the domain [%g, %g] x [%g, %g] at (%g, %g)",
+				s->step, s->t, i, s->domain[0], s->domain[2], s->domain[1], s->domain[3], P->x[i],
+				P->y[i]);
 	}
 	return MPF_OK;
 }
@@ -81,8 +81,7 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 	memset(s, 0, sizeof *s);
 	s->c = *c;
 	double rho0 = c->mass / pow(c->l0, MPF_DIM);
-	kernel_init(&s->k, c->l0, c->re, c->res, rho0,
-		    c->normalisation ? KERNEL_NORM_N0 : KERNEL_NORM_M0, c->ns0_self);
+	kernel_init(&s->k, c->l0, c->re, c->res, rho0, c->normalisation ? KERNEL_NORM_N0 : KERNEL_NORM_M0, c->ns0_self);
 	s->st = surface_model_find(c->surface_model);
 	if (!s->st) {
 		char names[256] = "";
@@ -90,8 +89,8 @@ int sim_init(struct sim *s, const struct case_params *c, struct mpf_error *err)
 			strncat(names, " ", sizeof names - strlen(names) - 1);
 			strncat(names, (*m)->name, sizeof names - strlen(names) - 1);
 		}
-		return mpf_fail(err, MPF_EINPUT, "key 'surface_model': unknown model '%s' (known:%s)",
-				c->surface_model, names);
+		return mpf_fail(err, MPF_EINPUT, "key 'surface_model': unknown model '%s' (known:%s)", c->surface_model,
+				names);
 	}
 	s->integ = integrator_get(c->integrator);
 	if (!s->integ)

@@ -42,31 +42,31 @@ struct sim {
 	struct particles P;
 	struct periodic pb;
 	double domain[4];
-	struct nlist nl;           /* all pairs r < max(r_e, r_es) */
-	struct pairs op;           /* pairs r < r_e */
+	struct nlist nl; /* all pairs r < max(r_e, r_es) */
+	struct pairs op; /* pairs r < r_e */
 	const struct surface_model *st;
 	const struct integrator *integ;
 	const struct linsolve_method *ls;
 	double t, dissipated;
 	long step;
-	double skin;               /* Verlet skin of nl in use [m] (case key skin; full_implicit: >= 0.5 l0) */
-	double drag;               /* settling drag rate of this step [1/s]: settle_rate while t < settle_until */
-	double lambda;             /* bulk viscosity of this step: settle_lambda while settling, else lambda */
+	double skin;   /* Verlet skin of nl in use [m] (case key skin; full_implicit: >= 0.5 l0) */
+	double drag;   /* settling drag rate of this step [1/s]: settle_rate while t < settle_until */
+	double lambda; /* bulk viscosity of this step: settle_lambda while settling, else lambda */
 	/* work */
-	double *fx, *fy;           /* explicit forces */
-	double *lam;               /* bulk-viscous coefficient per particle (lambda, + kappa dt) */
-	double *g;                 /* scratch per particle */
-	double *bj;                /* inverse 2x2 diagonal blocks: 3 per particle */
-	int precond;               /* the case's preconditioner with `auto` resolved */
-	int factor;                /* the case's factorisation with `auto` resolved */
-	struct woodbury *pc;       /* Woodbury preconditioner state (precond.c) */
-	long pc_age;               /* steps since the preconditioner was factorised */
-	double *vec, *rhs, *work;  /* linear-system vectors, length 2n */
+	double *fx, *fy;          /* explicit forces */
+	double *lam;              /* bulk-viscous coefficient per particle (lambda, + kappa dt) */
+	double *g;                /* scratch per particle */
+	double *bj;               /* inverse 2x2 diagonal blocks: 3 per particle */
+	int precond;              /* the case's preconditioner with `auto` resolved */
+	int factor;               /* the case's factorisation with `auto` resolved */
+	struct woodbury *pc;      /* Woodbury preconditioner state (precond.c) */
+	long pc_age;              /* steps since the preconditioner was factorised */
+	double *vec, *rhs, *work; /* linear-system vectors, length 2n */
 	/* statistics of the last step */
 	struct linsolve_result lres;
 	long iters_total;
-	long newton_total;    /* full_implicit: Newton steps over the run */
-	double residual_max;  /* full_implicit: the largest end-of-step relative residual */
+	long newton_total;   /* full_implicit: Newton steps over the run */
+	double residual_max; /* full_implicit: the largest end-of-step relative residual */
 	struct timing tm;
 };
 

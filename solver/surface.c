@@ -8,17 +8,10 @@
 #include "sim.h"
 #include "surface.h"
 
-extern const struct surface_model surface_none, surface_manybody, surface_pairwise, surface_tm,
-	surface_csf;
+extern const struct surface_model surface_none, surface_manybody, surface_pairwise, surface_tm, surface_csf;
 
-static const struct surface_model *const registry[] = {
-	&surface_none,
-	&surface_manybody,
-	&surface_pairwise,
-	&surface_tm,
-	&surface_csf,
-	NULL
-};
+static const struct surface_model *const registry[] = { &surface_none, &surface_manybody, &surface_pairwise,
+							&surface_tm,   &surface_csf,      NULL };
 
 const struct surface_model *const *surface_model_list(void)
 {
@@ -112,7 +105,8 @@ int surface_pair_check(const struct sim *s, struct mpf_error *err)
 	if (!(s->c.pair_strength > 0.0))
 		return mpf_fail(err, MPF_EINPUT,
 				"surface_model %s needs pair_strength > 0 (mpf CASE --lattice-gamma prints "
-				"the flat-face surface energy per unit strength)", s->st->name);
+				"the flat-face surface energy per unit strength)",
+				s->st->name);
 	return MPF_OK;
 }
 
@@ -120,7 +114,7 @@ double surface_pair_lattice_gamma(const struct sim *s)
 {
 	if (!s->st || !s->st->pair)
 		return NAN;
-	struct sim one = *s;  /* shallow: the pair hooks read only c and k */
+	struct sim one = *s; /* shallow: the pair hooks read only c and k */
 	one.c.pair_strength = 1.0;
 	double l0 = s->k.l0, res = s->k.res, sum = 0.0;
 	int m = (int)ceil(res / l0) + 1;

@@ -139,8 +139,9 @@ static double csf_lattice_gamma(const struct sim *s)
 static int csf_check(const struct sim *s, struct mpf_error *err)
 {
 	if (s->c.integrator == INTEG_FULL_IMPLICIT)
-		return mpf_fail(err, MPF_EINPUT,
-				"surface_model csf has no energy; full_implicit needs one: use integrator = symplectic");
+		return mpf_fail(
+			err, MPF_EINPUT,
+			"surface_model csf has no energy; full_implicit needs one: use integrator = symplectic");
 	if (!(s->c.csf_sigma > 0.0))
 		return mpf_fail(err, MPF_EINPUT, "surface_model csf needs csf_sigma > 0");
 	return MPF_OK;

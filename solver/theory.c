@@ -27,7 +27,7 @@
    the one that makes it attract (W_s' < 0 < W_s). */
 static int frozen_ws_reading(const struct case_params *c, double *stress, struct mpf_error *err)
 {
-	const double lu = 1.0;  /* m */
+	const double lu = 1.0; /* m */
 	return theory_frozen_stress_kernel(c, kernel_ws, -lu, stress, err);
 }
 
@@ -110,7 +110,8 @@ static const char *layers_text(char *buf, size_t len, const struct theory_face_r
 	size_t at = 0;
 	buf[0] = '\0';
 	for (int k = 0; k < r->nlayers && at < len; k++)
-		at += (size_t)snprintf(buf + at, len - at, "%s%.6g", k ? ", " : "", rhos ? r->layer_rhos[k] : r->layer_de[k]);
+		at += (size_t)snprintf(buf + at, len - at, "%s%.6g", k ? ", " : "",
+				       rhos ? r->layer_rhos[k] : r->layer_de[k]);
 	return buf;
 }
 
@@ -149,7 +150,8 @@ static void print_pair(const struct out *o, const struct case_params *c, const s
 	const char *m = c->surface_model;
 	emit(o, m, "continuum", r->cont,
 	     "-(1 / l0^4) int_0^res r^2 U(r) dr (the bonds a uniform half-plane misses), strength %.9g; GSL QAG error "
-	     "estimate %.2g", c->pair_strength, r->cont_err);
+	     "estimate %.2g",
+	     c->pair_strength, r->cont_err);
 	const struct theory_face_result *fr[2] = { &r->f10, &r->f11 };
 	for (int k = 0; k < 2; k++) {
 		char ref[32], lay[256];
@@ -159,7 +161,8 @@ static void print_pair(const struct out *o, const struct case_params *c, const s
 		     "(layers from the face); E_P share %.3g",
 		     fr[k]->row_spacing / c->l0, layers_text(lay, sizeof lay, fr[k], 0), fr[k]->ep);
 		snprintf(ref, sizeof ref, "frozen %s stress", face_name[k]);
-		emit(o, m, ref, fr[k]->stress, "(int p_yy - p_xx dA) / (2 L_x), pair virial of the frozen slab, over its bulk");
+		emit(o, m, ref, fr[k]->stress,
+		     "(int p_yy - p_xx dA) / (2 L_x), pair virial of the frozen slab, over its bulk");
 	}
 }
 
@@ -171,7 +174,8 @@ static void print_relaxed(const struct out *o, const char *m, const struct theor
 	     "%zu particles, L_x = %.4g; BFGS (GSL multimin), %d iterations, gradient down to %.2g; E_P share %.3g",
 	     q->n[0], q->n[1], q->lx, q->iterations, q->gnorm, q->ep);
 	emit(o, m, "relaxed (10) stress", q->stress,
-	     "(int p_yy - p_xx dA) / (2 L_x) at that minimum (pair virial); stress - energy = %.6f", q->stress - q->gamma);
+	     "(int p_yy - p_xx dA) / (2 L_x) at that minimum (pair virial); stress - energy = %.6f",
+	     q->stress - q->gamma);
 	q = &r->rel_free;
 	int cols = (int)lround(q->lx / l0);
 	emit(o, m, "reconstructed energy", q->gamma,
@@ -199,11 +203,12 @@ int theory_print(FILE *f, const struct case_params *c, int csv, struct mpf_error
 	} else {
 		struct sim s;
 		theory_bare_sim(&s, &d, err);
-		fprintf(f, "# sigma from the models' formulas alone (docs/theory.md): excess energy and stress of a flat face, N/m\n"
+		fprintf(f,
+			"# sigma from the models' formulas alone (docs/theory.md): excess energy and stress of a flat face, N/m\n"
 			"# a = %g, rho0 = %g, l0 = %g, r_e = %g, r_es = %g, kappa = %g; ns0_self %s, ps_clip %s, strain_clip %s, "
 			"normalisation %s\n",
-			c->a, s.k.rho0, c->l0, c->re, c->res, c->kappa, c->ns0_self ? "yes" : "no", c->ps_clip ? "yes" : "no",
-			c->strain_clip ? "yes" : "no", c->normalisation ? "N0" : "M0");
+			c->a, s.k.rho0, c->l0, c->re, c->res, c->kappa, c->ns0_self ? "yes" : "no",
+			c->ps_clip ? "yes" : "no", c->strain_clip ? "yes" : "no", c->normalisation ? "N0" : "M0");
 		fprintf(f, "%-9s %-22s %11s  %s\n", "model", "reference", "sigma", "formula");
 	}
 	print_manybody(&o, &d, &mb);
@@ -225,23 +230,25 @@ int theory_print(FILE *f, const struct case_params *c, int csv, struct mpf_error
 /* --- the readings of the seed that are still open ---------------------------------- */
 
 enum reading_kind {
-	READ_MODEL,     /* the solver's model under case keys: every reference computed */
-	READ_NS0_EACH,  /* N_s0 of each particle from its own initial state */
-	READ_WS_EQ9,    /* W_s where Eq. (9) needs W_s': no energy, the frozen stress only */
-	READ_FROZEN,    /* the solver's model, the continuum and frozen faces only */
+	READ_MODEL,    /* the solver's model under case keys: every reference computed */
+	READ_NS0_EACH, /* N_s0 of each particle from its own initial state */
+	READ_WS_EQ9,   /* W_s where Eq. (9) needs W_s': no energy, the frozen stress only */
+	READ_FROZEN,   /* the solver's model, the continuum and frozen faces only */
 };
 
 struct reading {
 	const char *name, *what;
 	enum reading_kind kind;
 	int ns0_self, ps_clip, strain_clip, normalisation, symbols_kept, volume;
-	double a_scale;  /* a -> a_scale a (0: 1) */
+	double a_scale; /* a -> a_scale a (0: 1) */
 };
 
 /* Each open reading as a change of the adopted one (docs/model.md lists the switches; reference/adopted.ini). */
 static const struct reading readings[] = {
-	{ "adopted", "self term out of rho_s and N_s0, P_s as printed, N_s0 of the bulk lattice, W_s' in Eq. (9), "
-	  "reading N (kappa = 10000), M0", .kind = READ_MODEL, .strain_clip = 1 },
+	{ "adopted",
+	  "self term out of rho_s and N_s0, P_s as printed, N_s0 of the bulk lattice, W_s' in Eq. (9), "
+	  "reading N (kappa = 10000), M0",
+	  .kind = READ_MODEL, .strain_clip = 1 },
 	{ "self", "self term W_s(0) = 1 in rho_s and N_s0", .kind = READ_MODEL, .ns0_self = 1, .strain_clip = 1 },
 	{ "ps_clip", "P_s = 0 where rho_s >= rho0 (the later code's clip)", .kind = READ_MODEL, .ps_clip = 1,
 	  .strain_clip = 1 },
@@ -250,10 +257,11 @@ static const struct reading readings[] = {
 	{ "ws_eq9", "W_s itself in Eq. (9), as printed (no energy; l_u = 1 m)", .kind = READ_WS_EQ9, .strain_clip = 1 },
 	{ "reading_S", "symbols kept: kappa = 100 (the strain term only)", .kind = READ_MODEL, .strain_clip = 1,
 	  .symbols_kept = 1 },
-	{ "norm_N0", "operators normalised by N0 (the paper's literal w = W / N0)", .kind = READ_MODEL, .strain_clip = 1,
-	  .normalisation = 1 },
+	{ "norm_N0", "operators normalised by N0 (the paper's literal w = W / N0)", .kind = READ_MODEL,
+	  .strain_clip = 1, .normalisation = 1 },
 	{ "strain_unclipped", "kappa eps unclipped: expansion costs strain energy", .kind = READ_MODEL },
-	{ "self+S", "self term, and kappa = 100", .kind = READ_MODEL, .ns0_self = 1, .strain_clip = 1, .symbols_kept = 1 },
+	{ "self+S", "self term, and kappa = 100", .kind = READ_MODEL, .ns0_self = 1, .strain_clip = 1,
+	  .symbols_kept = 1 },
 	{ "self+clip+S", "self term, P_s <= 0, and kappa = 100", .kind = READ_MODEL, .ns0_self = 1, .ps_clip = 1,
 	  .strain_clip = 1, .symbols_kept = 1 },
 	/* at a l0^2 = 1e-6 against kappa = 10000 the surface force cannot move the particles
@@ -297,8 +305,8 @@ int theory_print_readings(FILE *f, const struct case_params *c, const double ban
 	fprintf(f, "# the many-body model's sigma under each open reading of the seed (docs/theory.md), N/m\n");
 	if (band)
 		fprintf(f, "# '*': inside the paper's band [%g, %g]\n", band[0], band[1]);
-	fprintf(f, "%-17s %10s %10s %10s %10s %10s %10s %10s %10s  %s\n", "reading", "continuum", "frozen10", "fr.stress",
-		"frozen11", "relaxed", "rel.stress", "recon", "rec.stress", "what");
+	fprintf(f, "%-17s %10s %10s %10s %10s %10s %10s %10s %10s  %s\n", "reading", "continuum", "frozen10",
+		"fr.stress", "frozen11", "relaxed", "rel.stress", "recon", "rec.stress", "what");
 	for (size_t k = 0; k < NREADINGS; k++) {
 		const struct reading *r = &readings[k];
 		double v[NCOLS];

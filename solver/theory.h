@@ -29,19 +29,19 @@ enum theory_face { THEORY_FACE_10 = 0, THEORY_FACE_11 = 1 };
    = (int p_yy - p_xx dA)_excess / (2 L_x), E = E_s + E_P, both over the slab's bulk. */
 struct theory_face_result {
 	double gamma, stress;
-	double ep;            /* E_P's share of gamma (the strain energy's excess / (2 L_x)) */
+	double ep; /* E_P's share of gamma (the strain energy's excess / (2 L_x)) */
 	/* frozen faces: the outer layers of a face, from the face inwards: mean rho_s / rho0
 	   and mean surface-energy share per particle over the bulk's, e_k - e_bulk */
 	int nlayers;
 	double layer_rhos[THEORY_LAYERS], layer_de[THEORY_LAYERS];
-	double row_spacing;   /* spacing of the sites along a layer: l0 (10), sqrt(2) l0 (11) */
-	double lx;            /* period of the slab [m] */
-	size_t n[2];          /* particles of the two slabs whose difference gives the bulk */
-	int iterations;       /* minimiser iterations (relaxed; summed over its slabs) */
-	double gnorm;         /* largest final gradient norm, relative to the initial one */
-	int starts;           /* relaxed FREE: starts averaged */
-	double gamma_sd, stress_sd;  /* relaxed FREE: their standard deviations */
-	double bulk_e, bulk_t;       /* frozen: the bulk's energy and int (p_yy - p_xx) dA per particle */
+	double row_spacing;         /* spacing of the sites along a layer: l0 (10), sqrt(2) l0 (11) */
+	double lx;                  /* period of the slab [m] */
+	size_t n[2];                /* particles of the two slabs whose difference gives the bulk */
+	int iterations;             /* minimiser iterations (relaxed; summed over its slabs) */
+	double gnorm;               /* largest final gradient norm, relative to the initial one */
+	int starts;                 /* relaxed FREE: starts averaged */
+	double gamma_sd, stress_sd; /* relaxed FREE: their standard deviations */
+	double bulk_e, bulk_t;      /* frozen: the bulk's energy and int (p_yy - p_xx) dA per particle */
 };
 
 /* The relaxed face's two kinds. LAYERS: each layer of sites moves as one, the face keeps
@@ -73,16 +73,15 @@ void theory_relax_defaults(struct theory_relax_opts *o, enum theory_relax_mode m
    T / A being the share of the kernel's weight beyond a flat surface at depth z, A by
    radial quadrature and T by nested quadrature in y and x. Relative accuracy epsrel;
    abserr: the quadrature's error estimate of I. */
-int theory_deficit_integral(double (*w)(double r, void *ctx), void *ctx, double h, double epsrel,
-			    double *I, double *A, double *abserr, struct mpf_error *err);
+int theory_deficit_integral(double (*w)(double r, void *ctx), void *ctx, double h, double epsrel, double *I, double *A,
+			    double *abserr, struct mpf_error *err);
 
 /* Continuum excess energy of a flat surface for the case's surface model. Many-body:
      sigma_c = (a rho0 r_es / (2 l0^2)) [n_c / (n_c - 1 + self)]^2 I,   n_c = A / l0^2,
    (a point at depth z has rho_s / rho0 = (n_c f - 1 + self) / (n_c - 1 + self), f = 1 - T / A:
    the continuum sum of Ws over the fluid less the own site's Ws(0) = 1). Pair models:
      sigma_c = -(1 / l0^4) int_0^res r^2 U(r) dr. */
-int theory_continuum(const struct case_params *c, double epsrel, double *sigma, double *abserr,
-		     struct mpf_error *err);
+int theory_continuum(const struct case_params *c, double epsrel, double *sigma, double *abserr, struct mpf_error *err);
 
 /* The frozen face of the case's model (the perfect lattice, no relaxation): two slabs
    of the same faces whose difference is the bulk. */
@@ -92,8 +91,8 @@ int theory_frozen(const struct case_params *c, enum theory_face face, struct the
 /* The relaxed (10) face of the case's model (theory_relax_opts; LAYERS: two slabs, the
    excess over the relaxed bulk; FREE: one slab per start, its bulk taken as the frozen
    lattice's). Fails (MPF_ENOCONV) when the minimiser does not stop in max_iterations. */
-int theory_relaxed(const struct case_params *c, const struct theory_relax_opts *o,
-		   struct theory_face_result *r, struct mpf_error *err);
+int theory_relaxed(const struct case_params *c, const struct theory_relax_opts *o, struct theory_face_result *r,
+		   struct mpf_error *err);
 
 /* The frozen (10) face's virial stress (the excess int (p_yy - p_xx) dA / (2 L_x)) with
    the many-body pair force of Eq. (9) written (1/Ns0) (P_s,i + P_s,j) scale K(r_ij) e_ij:

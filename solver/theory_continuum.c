@@ -56,7 +56,8 @@ static double chord_integrand(double y, void *p)
 		return 0.0;
 	d->y = y;
 	gsl_function F = { x_integrand, d };
-	int st = gsl_integration_qag(&F, 0.0, X, 0.0, inner_tol(d->epsrel, 1e-3), QUAD_LIMIT, GSL_INTEG_GAUSS21, d->wx, &v, &e);
+	int st = gsl_integration_qag(&F, 0.0, X, 0.0, inner_tol(d->epsrel, 1e-3), QUAD_LIMIT, GSL_INTEG_GAUSS21, d->wx,
+				     &v, &e);
 	if (st && st != GSL_EROUND)
 		d->status = st;
 	return 2.0 * v;
@@ -85,8 +86,8 @@ static double deficit_integrand(double s, void *p)
 	return t * t;
 }
 
-int theory_deficit_integral(double (*w)(double r, void *ctx), void *ctx, double h, double epsrel,
-			    double *I, double *A, double *abserr, struct mpf_error *err)
+int theory_deficit_integral(double (*w)(double r, void *ctx), void *ctx, double h, double epsrel, double *I, double *A,
+			    double *abserr, struct mpf_error *err)
 {
 	if (!(h > 0.0) || !(epsrel > 0.0))
 		return mpf_fail(err, MPF_EINPUT, "theory: deficit integral needs h > 0 and epsrel > 0");
@@ -103,7 +104,8 @@ int theory_deficit_integral(double (*w)(double r, void *ctx), void *ctx, double 
 	gsl_error_handler_t *prev = gsl_set_error_handler_off();
 	double a = 0.0, ae, v = 0.0, e = 0.0;
 	gsl_function R = { radial_integrand, &d };
-	int st = gsl_integration_qag(&R, 0.0, h, 0.0, inner_tol(epsrel, 1e-3), QUAD_LIMIT, GSL_INTEG_GAUSS21, d.ws, &a, &ae);
+	int st = gsl_integration_qag(&R, 0.0, h, 0.0, inner_tol(epsrel, 1e-3), QUAD_LIMIT, GSL_INTEG_GAUSS21, d.ws, &a,
+				     &ae);
 	if (!st && a > 0.0) {
 		struct deficit_outer o = { &d, a };
 		gsl_function F = { deficit_integrand, &o };
@@ -115,7 +117,9 @@ int theory_deficit_integral(double (*w)(double r, void *ctx), void *ctx, double 
 	gsl_integration_workspace_free(d.ws);
 	if (st || d.status || !(a > 0.0))
 		return mpf_fail(err, MPF_ENOCONV, "theory: deficit quadrature failed (%s)",
-				gsl_strerror(st ? st : d.status ? d.status : GSL_EDOM));
+				gsl_strerror(st         ? st
+					     : d.status ? d.status
+							: GSL_EDOM));
 	*I = v;
 	if (A)
 		*A = a;
@@ -155,8 +159,7 @@ static double pair_moment_integrand(double r, void *p)
 	return r * r * U;
 }
 
-int theory_continuum(const struct case_params *c, double epsrel, double *sigma, double *abserr,
-		     struct mpf_error *err)
+int theory_continuum(const struct case_params *c, double epsrel, double *sigma, double *abserr, struct mpf_error *err)
 {
 	struct sim s;
 	int st = theory_bare_sim(&s, c, err);

@@ -77,10 +77,10 @@ static void slab_force(struct sim *s, double *fx, double *fy)
 struct relax {
 	struct sim *s;
 	double l0, escale;
-	int layers;           /* 1: layer shifts; 0: free */
+	int layers; /* 1: layer shifts; 0: free */
 	int nlay;
-	int *lay;             /* layer of each particle */
-	double *x0, *y0;      /* positions at the start */
+	int *lay;        /* layer of each particle */
+	double *x0, *y0; /* positions at the start */
 	struct mpf_error *err;
 	int status;
 };
@@ -125,14 +125,13 @@ static void relax_df(const gsl_vector *v, void *p, gsl_vector *g)
 static void relax_fdf(const gsl_vector *v, void *p, double *f, gsl_vector *g)
 {
 	struct relax *r = p;
-	relax_df(v, p, g);  /* refreshes the fields at v */
+	relax_df(v, p, g); /* refreshes the fields at v */
 	*f = r->status ? GSL_NAN : theory_slab_energy(r->s) / r->escale;
 }
 
 /* Minimise E_s + E_P over the fluid positions of s from where they are (free) or over
    its layers' shifts (layers; a (10) slab: layer k at y = k l0). */
-static int relax_run(struct sim *s, const struct theory_relax_opts *o, int *iters, double *gnorm,
-		     struct mpf_error *err)
+static int relax_run(struct sim *s, const struct theory_relax_opts *o, int *iters, double *gnorm, struct mpf_error *err)
 {
 	size_t nf = s->P.nf;
 	struct relax r = { s, s->k.l0, 1.0, o->mode == THEORY_RELAX_LAYERS, 0, NULL, NULL, NULL, err, 0 };
@@ -200,17 +199,19 @@ static int relax_run(struct sim *s, const struct theory_relax_opts *o, int *iter
 	/* ENOPROG: the line search finds no lower energy along its direction, at the
 	   round-off of the energy: a minimum as far as the energy can tell */
 	if (st == GSL_CONTINUE)
-		return mpf_fail(err, MPF_ENOCONV, "theory: relaxation not converged in %d iterations (gradient %.3g of its start)",
-				it, gn);
+		return mpf_fail(err, MPF_ENOCONV,
+				"theory: relaxation not converged in %d iterations (gradient %.3g of its start)", it,
+				gn);
 	if (st && st != GSL_ENOPROG)
-		return mpf_fail(err, MPF_ENOCONV, "theory: relaxation stopped after %d iterations (%s), gradient %.3g of its start",
-				it, gsl_strerror(st), gn);
+		return mpf_fail(err, MPF_ENOCONV,
+				"theory: relaxation stopped after %d iterations (%s), gradient %.3g of its start", it,
+				gsl_strerror(st), gn);
 	return MPF_OK;
 }
 
 /* One relaxed slab: its energy, strain energy and int (p_yy - p_xx) dA at the minimum */
-static int relax_slab(const struct case_params *c, const struct theory_relax_opts *o, int cols, int rows,
-		      long seed, double out[3], struct theory_face_result *r, size_t *n, struct mpf_error *err)
+static int relax_slab(const struct case_params *c, const struct theory_relax_opts *o, int cols, int rows, long seed,
+		      double out[3], struct theory_face_result *r, size_t *n, struct mpf_error *err)
 {
 	struct sim s;
 	int it = 0, st = theory_slab_init(&s, c, THEORY_FACE_10, cols, rows, err);
@@ -232,8 +233,8 @@ static int relax_slab(const struct case_params *c, const struct theory_relax_opt
 	return st;
 }
 
-int theory_relaxed(const struct case_params *c, const struct theory_relax_opts *o,
-		   struct theory_face_result *r, struct mpf_error *err)
+int theory_relaxed(const struct case_params *c, const struct theory_relax_opts *o, struct theory_face_result *r,
+		   struct mpf_error *err)
 {
 	memset(r, 0, sizeof *r);
 	int free_mode = o->mode == THEORY_RELAX_FREE;

@@ -84,7 +84,7 @@ static void fuzz_check_error(const struct mpf_error *err, const char *name, cons
 {
 	const char *msg = err->msg;
 	if (!memchr(msg, '\0', sizeof err->msg) || !msg[0])
-		abort();  /* an error without a message */
+		abort(); /* an error without a message */
 	size_t n = strlen(name);
 	if (strncmp(msg, name, n) == 0 && msg[n] == ':') {
 		fuzz_check_line(msg + n, msg, text);

@@ -31,12 +31,12 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 
 /* The methods' judges (the registry of verify/vv_bench.c names them), which reading a
    case only looks up by name: never called here */
-#define JUDGE_NEVER_CALLED(judge)                                                                   \
-	int judge(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,       \
-		  struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err)                     \
-	{                                                                                           \
-		(void)vc, (void)runs, (void)nruns, (void)datadir, (void)b, (void)ck, (void)err;     \
-		abort();                                                                            \
+#define JUDGE_NEVER_CALLED(judge)                                                                                    \
+	int judge(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b, \
+		  struct vv_checks *ck, struct mpf_error *err)                                                       \
+	{                                                                                                            \
+		(void)vc, (void)runs, (void)nruns, (void)datadir, (void)b, (void)ck, (void)err;                      \
+		abort();                                                                                             \
 	}
 JUDGE_NEVER_CALLED(vv_judge_oscillation)
 JUDGE_NEVER_CALLED(vv_judge_laplace)

@@ -55,7 +55,8 @@ static void test_bad_files(void **state)
 	expect_error(longname, (const char *[]){ "bad.ini:1:", "'name'", "too long", "at most 127", NULL });
 	expect_error("surface_model = manybody_with_a_very_long_suffix_xyz\n",
 		     (const char *[]){ "bad.ini:1:", "'surface_model'", "too long", "at most 31", NULL });
-	expect_error("include = nowhere.ini\n", (const char *[]){ "bad.ini:1:", "'include'", "nowhere.ini", "cannot open", NULL });
+	expect_error("include = nowhere.ini\n",
+		     (const char *[]){ "bad.ini:1:", "'include'", "nowhere.ini", "cannot open", NULL });
 	struct case_params c;
 	struct mpf_error err = { 0 };
 	case_defaults(&c);
@@ -68,14 +69,14 @@ static void test_include_and_override(void **state)
 	(void)state;
 	tmp_write("t1.ini", TABLE1 "reading = N\n");
 	const char *path = tmp_write("case.ini", "include = t1.ini\nfluid_disk = 0 0 0.1\nfluid_disk = 1 0 0.2\n"
-					  "t_end = 2\n[verify]\nanything = goes here\n");
+						 "t_end = 2\n[verify]\nanything = goes here\n");
 	struct case_params c;
 	struct mpf_error err = { 0 };
 	case_defaults(&c);
 	const char *sets[] = { "dt=0.0005", "fluid_disk = 0 0 0.3", "reading=S" };
 	assert_int_equal(case_load(&c, path, sets, 3, &err), 0);
 	assert_close(c.dt, 0.0005, 0);
-	assert_int_equal(c.fluid_disk.n, 1);   /* the first --set replaces the list */
+	assert_int_equal(c.fluid_disk.n, 1); /* the first --set replaces the list */
 	assert_close(c.fluid_disk.v[0][2], 0.3, 0);
 	/* reading S keeps Table 1's symbols: kappa = 100, lambda = 10000 */
 	assert_close(c.kappa, 100, 0);
@@ -83,7 +84,7 @@ static void test_include_and_override(void **state)
 	case_defaults(&c);
 	assert_int_equal(case_load(&c, path, NULL, 0, &err), 0);
 	assert_int_equal(c.fluid_disk.n, 2);
-	assert_close(c.kappa, 10000, 0);       /* reading N: bulk modulus 10000 */
+	assert_close(c.kappa, 10000, 0); /* reading N: bulk modulus 10000 */
 	assert_close(c.lambda, 100, 0);
 	const char *bad[] = { "dt=abc" };
 	case_defaults(&c);
@@ -183,14 +184,10 @@ static void test_long_line(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_bad_files),
-		cmocka_unit_test(test_include_and_override),
-		cmocka_unit_test(test_table1_file),
-		cmocka_unit_test(test_include_fifo),
-		cmocka_unit_test(test_include_dev_zero),
-		cmocka_unit_test(test_include_too_large),
-		cmocka_unit_test(test_include_cycle),
-		cmocka_unit_test(test_long_line),
+		cmocka_unit_test(test_bad_files),        cmocka_unit_test(test_include_and_override),
+		cmocka_unit_test(test_table1_file),      cmocka_unit_test(test_include_fifo),
+		cmocka_unit_test(test_include_dev_zero), cmocka_unit_test(test_include_too_large),
+		cmocka_unit_test(test_include_cycle),    cmocka_unit_test(test_long_line),
 	};
 	return cmocka_run_group_tests(tests, tmp_setup, tmp_teardown);
 }

@@ -34,7 +34,7 @@ static void test_plan_costs(void **state)
 	struct vv_plan_cost rows[2] = { { "rise/s1", "out/runs/rise/s1/run.json", "st/rise/s1.cmd", 60076800 },
 					{ "film/s2", "out/runs/film/s2/run.json", "st/film/s2.cmd", 3600000 } };
 	struct mpf_error err = { 0 };
-	char *p = path_of("sub/plan.csv");   /* its folder is made */
+	char *p = path_of("sub/plan.csv"); /* its folder is made */
 	assert_int_equal(vv_plan_costs_write(p, "full", rows, 2, &err), MPF_OK);
 	struct data_text t;
 	assert_int_equal(data_text_read(p, &t, &err), MPF_OK);
@@ -152,10 +152,11 @@ static void test_progress_done(void **state)
 	assert_int_equal(vv_progress_done(costs, st, "a/s2", 5040, m, &err), MPF_OK);
 	assert_int_equal(vv_progress_done(costs, st, "a/s1", 5050, m, &err), MPF_OK);
 	fclose(m);
-	assert_string_equal(buf, "verify: 2 solver runs to do, 400 particle-steps\n"
-				 "verify: 1 of 2 runs done, 75% of the particle-steps, 30 s spent, about 10 s left (b/s1)\n"
-				 "verify: 2 of 2 runs done, 100% of the particle-steps, 40 s spent, about 0 s left (a/s2)\n"
-				 "verify: 3 of 2 runs done, 100% of the particle-steps, 50 s spent, about 0 s left (a/s1)\n");
+	assert_string_equal(
+		buf, "verify: 2 solver runs to do, 400 particle-steps\n"
+		     "verify: 1 of 2 runs done, 75% of the particle-steps, 30 s spent, about 10 s left (b/s1)\n"
+		     "verify: 2 of 2 runs done, 100% of the particle-steps, 40 s spent, about 0 s left (a/s2)\n"
+		     "verify: 3 of 2 runs done, 100% of the particle-steps, 50 s spent, about 0 s left (a/s1)\n");
 	free(buf);
 	struct vv_progress p;
 	assert_int_equal(vv_progress_read(st, &p, &err), MPF_OK);
@@ -192,10 +193,10 @@ static void run_json(const char *dir, long fluid, long steps, const char *wall)
 static void test_cost_table(void **state)
 {
 	(void)state;
-	run_json("drop/s1", 2809, 5000, "292.4");    /* 1.4045e7 -> 1.4e+07 */
-	run_json("drop/s2", 2800, 5000, "286.6");    /* 1.4e7: equal as shown */
-	run_json("film/s1", 1200, 3000, "65.9381");  /* 3.6e6, 18.3 us */
-	run_json("rise/s1", 4480, 13410, "1443.2");  /* 6.00768e7 */
+	run_json("drop/s1", 2809, 5000, "292.4");   /* 1.4045e7 -> 1.4e+07 */
+	run_json("drop/s2", 2800, 5000, "286.6");   /* 1.4e7: equal as shown */
+	run_json("film/s1", 1200, 3000, "65.9381"); /* 3.6e6, 18.3 us */
+	run_json("rise/s1", 4480, 13410, "1443.2"); /* 6.00768e7 */
 	char root[256], *buf = NULL;
 	size_t len = 0;
 	snprintf(root, sizeof root, "%s/runs", tmp_dir());

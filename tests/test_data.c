@@ -152,7 +152,7 @@ static void test_run_roundtrip(void **state)
 	const char *mpf = BUILDDIR "/mpf";
 	FILE *x = fopen(mpf, "r");
 	if (!x)
-		skip();   /* `make test` builds it first */
+		skip(); /* `make test` builds it first */
 	fclose(x);
 	char cmd[1024], dir[256], path[300];
 	const char *ini = tmp_write("drop.ini", DROP);
@@ -168,7 +168,7 @@ static void test_run_roundtrip(void **state)
 	assert_string_equal(r.name, "roundtrip");
 	assert_string_equal(r.message, "");
 	assert_true(isfinite(r.wall_s) && r.wall_s >= 0);
-	assert_string_equal(r.end, "t_end");   /* no end_watch: the run went to t_end */
+	assert_string_equal(r.end, "t_end"); /* no end_watch: the run went to t_end */
 	assert_true(isnan(r.t_settled));
 
 	struct data_snap v;
@@ -176,7 +176,7 @@ static void test_run_roundtrip(void **state)
 	assert_int_equal(data_snap_read(path, &v, &err), MPF_OK);
 	assert_int_equal(r.particles, v.n);
 	assert_int_equal(r.steps, v.step);
-	assert_true(fabs(r.t - v.t) <= 5e-7);   /* the title has %.6f, run.json %.9g */
+	assert_true(fabs(r.t - v.t) <= 5e-7); /* the title has %.6f, run.json %.9g */
 	long fluid = 0;
 	for (size_t i = 0; i < v.n; i++)
 		fluid += data_snap_field(&v, "type", 1)[i] == 0;
@@ -206,9 +206,9 @@ static void test_case_file(void **state)
 	assert_int_equal(data_case_read(p, &dc, &err), MPF_OK);
 	assert_int_equal(dc.n, 4);
 	assert_string_equal(data_case_get(&dc, "mu"), "1e-10");
-	assert_string_equal(data_case_get(&dc, "re"), "0.014999999999999999");   /* %.17g */
+	assert_string_equal(data_case_get(&dc, "re"), "0.014999999999999999"); /* %.17g */
 	assert_string_equal(data_case_get(&dc, "reading"), "N");
-	assert_null(data_case_get(&dc, "strain_clip"));   /* not given: no default shown */
+	assert_null(data_case_get(&dc, "strain_clip")); /* not given: no default shown */
 	assert_true(dc.c.re == 0.015);
 }
 
@@ -247,11 +247,12 @@ static void test_malformed(void **state)
 	struct data_snap v;
 	memset(&err, 0, sizeof err);
 	p = tmp_write("bad.vtk", "# vtk DataFile Version 3.0\nmpf snapshot t=0.5 step=5\nASCII\nDATASET POLYDATA\n"
-			 "POINTS 2 double\n0 0 0\n0.01 zero 0\n");
+				 "POINTS 2 double\n0 0 0\n0.01 zero 0\n");
 	expect_error(data_snap_read(p, &v, &err), &err, p, ":7: POINTS: 'zero' is not a number");
 	memset(&err, 0, sizeof err);
-	p = tmp_write("cut.vtk", "# vtk DataFile Version 3.0\nmpf snapshot t=0.5 step=5\nASCII\nDATASET POLYDATA\n"
-			 "POINTS 2 double\n0 0 0\n0.01 0 0\nPOINT_DATA 2\nSCALARS type int 1\nLOOKUP_TABLE default\n0\n");
+	p = tmp_write("cut.vtk",
+		      "# vtk DataFile Version 3.0\nmpf snapshot t=0.5 step=5\nASCII\nDATASET POLYDATA\n"
+		      "POINTS 2 double\n0 0 0\n0.01 0 0\nPOINT_DATA 2\nSCALARS type int 1\nLOOKUP_TABLE default\n0\n");
 	expect_error(data_snap_read(p, &v, &err), &err, p, ":12: SCALARS type: end of file after 1 of 2 values");
 	memset(&err, 0, sizeof err);
 	p = tmp_write("text.vtk", "hello\n");

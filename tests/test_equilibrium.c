@@ -33,10 +33,20 @@ static double run(double (*y)(double, unsigned *), double window, double start, 
 	return INFINITY;
 }
 
-static double flat(double t, unsigned *s) { (void)t; return 1.0 + 1e-3 * noise(s); }
-static double ramp(double t, unsigned *s) { return 1.0 + 0.05 * t + 1e-3 * noise(s); }
+static double flat(double t, unsigned *s)
+{
+	(void)t;
+	return 1.0 + 1e-3 * noise(s);
+}
+static double ramp(double t, unsigned *s)
+{
+	return 1.0 + 0.05 * t + 1e-3 * noise(s);
+}
 /* relaxes by 20% with a time constant of 0.5, then noise only */
-static double relax(double t, unsigned *s) { return 1.0 + 0.2 * exp(-t / 0.5) + 1e-4 * noise(s); }
+static double relax(double t, unsigned *s)
+{
+	return 1.0 + 0.2 * exp(-t / 0.5) + 1e-4 * noise(s);
+}
 
 static void test_end_stationary(void **state)
 {
@@ -83,7 +93,7 @@ static void test_end_bad_window(void **state)
 {
 	(void)state;
 	struct eq_end e;
-	assert_int_not_equal(eq_end_init(&e, 0.004, 0.01, 0.0), 0);   /* fewer than three rows */
+	assert_int_not_equal(eq_end_init(&e, 0.004, 0.01, 0.0), 0); /* fewer than three rows */
 	assert_int_not_equal(eq_end_init(&e, 0.0, 0.01, 0.0), 0);
 }
 
@@ -95,7 +105,7 @@ static void test_stats_shared(void **state)
 	unsigned s = 3;
 	double prev = 0;
 	for (int i = 0; i < 500; i++)
-		y[i] = prev = 0.9 * prev + noise(&s);   /* correlated: blocking matters */
+		y[i] = prev = 0.9 * prev + noise(&s); /* correlated: blocking matters */
 	struct eq_stats a;
 	struct fit_stats b;
 	assert_int_equal(eq_stats(y, 500, &a), 0);
@@ -110,10 +120,8 @@ static void test_stats_shared(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_end_stationary),
-		cmocka_unit_test(test_end_drifting),
-		cmocka_unit_test(test_end_relaxing),
-		cmocka_unit_test(test_end_bad_window),
+		cmocka_unit_test(test_end_stationary), cmocka_unit_test(test_end_drifting),
+		cmocka_unit_test(test_end_relaxing),   cmocka_unit_test(test_end_bad_window),
 		cmocka_unit_test(test_stats_shared),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -23,11 +23,11 @@ static void test_lattice_constants(void **state)
 	assert_close(k.N0, N0, 1e-15 * N0);
 	assert_close(k.M0, M0, 1e-15 * M0);
 	assert_close(k.Ns0, Ns0, 1e-13);
-	assert_close(k.Ns0, 9.68164, 5e-6);  /* docs/model.md's printed value, 6 digits */
+	assert_close(k.Ns0, 9.68164, 5e-6); /* docs/model.md's printed value, 6 digits */
 	assert_close(k.Cn, k.M0, 0);
-	assert_close(k.M0 / k.N0, 2.41421356, 1e-8);  /* docs/model.md: literal 1/N0 is 2.41x too strong */
+	assert_close(k.M0 / k.N0, 2.41421356, 1e-8); /* docs/model.md: literal 1/N0 is 2.41x too strong */
 	kernel_init(&k, 0.01, 0.015, 0.032, 1.0, KERNEL_NORM_N0, 1);
-	assert_close(k.Ns0, Ns0 + 1.0, 1e-13);       /* self term: 10.68164 */
+	assert_close(k.Ns0, Ns0 + 1.0, 1e-13); /* self term: 10.68164 */
 	assert_close(k.Cn, k.N0, 0);
 	assert_close(k.V, 1e-4, 1e-20);
 }

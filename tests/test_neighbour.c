@@ -61,7 +61,11 @@ static void check(const char *geometry)
 	sim_free(&s);
 }
 
-static void test_free_drop(void **state) { (void)state; check("fluid_disk = 0.003 0.001 0.1"); }
+static void test_free_drop(void **state)
+{
+	(void)state;
+	check("fluid_disk = 0.003 0.001 0.1");
+}
 
 static void test_walls(void **state)
 {
@@ -90,8 +94,9 @@ static void test_short_period(void **state)
 	struct case_params c;
 	struct mpf_error err = { 0 };
 	case_defaults(&c);
-	assert_int_equal(case_load_string(&c, TABLE1 "fluid_rect = 0 0 0.08 0.1\nperiodic_x = 0 0.08\nt_end = 1\n",
-					  "t", &err), 0);
+	assert_int_equal(
+		case_load_string(&c, TABLE1 "fluid_rect = 0 0 0.08 0.1\nperiodic_x = 0 0.08\nt_end = 1\n", "t", &err),
+		0);
 	struct sim s;
 	assert_int_not_equal(sim_init(&s, &c, &err), 0);
 	assert_non_null(strstr(err.msg, "periodic"));

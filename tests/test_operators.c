@@ -45,7 +45,12 @@ static void test_exact_on_linear_fields(void **state)
 		assert_close(fy[i], -s.k.V * g[1], 1e-12 * s.k.V * 5.0);
 	}
 	assert_true(nb > 50);
-	free(u); free(v); free(div); free(p); free(fx); free(fy);
+	free(u);
+	free(v);
+	free(div);
+	free(p);
+	free(fx);
+	free(fy);
 	sim_free(&s);
 }
 
@@ -61,8 +66,10 @@ static void random_field(const struct sim *s, double *x, unsigned seed)
 static void setup_system(struct sim *s, const char *extra)
 {
 	char text[2048];
-	snprintf(text, sizeof text, "%sfluid_rect = 0 0.04 0.12 0.12\nwall_rect = -0.04 0 0.16 0.04\n"
-		 "jitter = 0.2\nt_end = 1\nmu = 0.01\n%s\n", TABLE1, extra);
+	snprintf(text, sizeof text,
+		 "%sfluid_rect = 0 0.04 0.12 0.12\nwall_rect = -0.04 0 0.16 0.04\n"
+		 "jitter = 0.2\nt_end = 1\nmu = 0.01\n%s\n",
+		 TABLE1, extra);
 	sim_from_text(s, text);
 	for (size_t k = 0; k < s->P.n; k++)
 		s->lam[k] = s->c.lambda + (s->P.eps[k] > 0 ? s->c.kappa * s->c.dt : 0.0);
@@ -89,7 +96,10 @@ static void test_operator_symmetric_pd(void **state)
 			/* positive definite: at least the mass term (m/dt) |a|^2 */
 			assert_true(linsolve_dot(a, Aa, N) >= s.k.m / s.c.dt * linsolve_dot(a, a, N) * (1 - 1e-12));
 		}
-		free(a); free(b); free(Aa); free(Ab);
+		free(a);
+		free(b);
+		free(Aa);
+		free(Ab);
 		sim_free(&s);
 	}
 }
@@ -124,7 +134,9 @@ static void test_bulk_viscous_is_gradient(void **state)
 			fbig = fmax(fbig, fabs(f));
 		}
 	assert_true(err <= 1e-8 * fbig);
-	free(u); free(Au); free(div);
+	free(u);
+	free(Au);
+	free(div);
 	sim_free(&s);
 }
 
@@ -166,7 +178,10 @@ static void test_shear_forms(void **state)
 	assert_close(sx, 0, 1e-12 * fbig * s.P.nf);
 	assert_close(sy, 0, 1e-12 * fbig * s.P.nf);
 	assert_close(tz, 0, 1e-12 * fbig * s.P.nf * 0.1);
-	free(u); free(v); free(fx); free(fy);
+	free(u);
+	free(v);
+	free(fx);
+	free(fy);
 	sim_free(&s);
 }
 
@@ -198,7 +213,11 @@ static void test_internal_forces_balance(void **state)
 	assert_close(sx, 0, 1e-12 * fabs_sum);
 	assert_close(sy, 0, 1e-12 * fabs_sum);
 	assert_close(tz, 0, 1e-12 * fabs_sum * 0.1);
-	free(x); free(Ax); free(fx); free(fy); free(p);
+	free(x);
+	free(Ax);
+	free(fx);
+	free(fy);
+	free(p);
 	sim_free(&s);
 }
 
@@ -239,7 +258,9 @@ static void test_solvers_converge(void **state)
 		print_message("  %-50s %5d iterations, true residual %.2e\n", variants[q], res.iterations, rel);
 		assert_true(res.residual <= 1e-10);
 		assert_true(rel <= 1e-9);
-		free(b); free(x); free(Ax);
+		free(b);
+		free(x);
+		free(Ax);
 		sim_free(&s);
 	}
 }
@@ -254,7 +275,7 @@ static void test_virial_identity(void **state)
 	size_t n = s.P.n;
 	double *fx = calloc(n, 8), *fy = calloc(n, 8);
 	for (size_t i = 0; i < n; i++)
-		s.P.p[i] = s.c.kappa * fmax(s.P.eps[i], 0.0) + 0.3 * s.P.x[i];  /* any pressure field */
+		s.P.p[i] = s.c.kappa * fmax(s.P.eps[i], 0.0) + 0.3 * s.P.x[i]; /* any pressure field */
 	s.st->force(&s, fx, fy);
 	ops_pressure_force(&s, s.P.p, fx, fy);
 	double v[3], xx = 0, yy = 0, xy = 0, big = 0;
@@ -276,12 +297,9 @@ static void test_virial_identity(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_exact_on_linear_fields),
-		cmocka_unit_test(test_operator_symmetric_pd),
-		cmocka_unit_test(test_bulk_viscous_is_gradient),
-		cmocka_unit_test(test_shear_forms),
-		cmocka_unit_test(test_internal_forces_balance),
-		cmocka_unit_test(test_solvers_converge),
+		cmocka_unit_test(test_exact_on_linear_fields),   cmocka_unit_test(test_operator_symmetric_pd),
+		cmocka_unit_test(test_bulk_viscous_is_gradient), cmocka_unit_test(test_shear_forms),
+		cmocka_unit_test(test_internal_forces_balance),  cmocka_unit_test(test_solvers_converge),
 		cmocka_unit_test(test_virial_identity),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

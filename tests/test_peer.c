@@ -141,7 +141,7 @@ static const double OSC_W = 2 * M_PI / 0.5, OSC_G = 0.5, OSC_A = 0.05;
 static const char *osc_case(void)
 {
 	return tmp_write("drop.ini", TABLE1 "fluid_disk = 0 0 0.1\nt_end = 2\n\n[verify]\nmethod = oscillation\n"
-			 "fit_t0 = 0.5\nfit_t1 = 2\nsigma_input = 0.02\nrho_outer = 1\n");
+					    "fit_t0 = 0.5\nfit_t1 = 2\nsigma_input = 0.02\nrho_outer = 1\n");
 }
 
 static void osc_fixture(const char *dir, int no_type)
@@ -155,7 +155,7 @@ static void osc_fixture(const char *dir, int no_type)
 		P->n = 0;
 		for (size_t i = 0; i < P0->n; i++)
 			add(P, P0->x[i] * s, P0->y[i] / s, VV_PEER_FLUID, 0);
-		add(P, 0.5, 0.5, VV_PEER_OTHER, 0);   /* a point of the fluid around it: not the drop's */
+		add(P, 0.5, 0.5, VV_PEER_OTHER, 0); /* a point of the fluid around it: not the drop's */
 		write_snap(dir, k, t, P, no_type, 0);
 	}
 	write_run_json(dir, 2);
@@ -178,8 +178,8 @@ static void test_peer_oscillation(void **state)
 	assert_non_null(T);
 	assert_non_null(Tin);
 	assert_non_null(g);
-	print_message("  synthetic drop: period %.9f (0.5), gamma %.9f (0.5), sigma %.9f (%.9f)\n", T->v, g->v, b->sigma,
-		      sigma);
+	print_message("  synthetic drop: period %.9f (0.5), gamma %.9f (0.5), sigma %.9f (%.9f)\n", T->v, g->v,
+		      b->sigma, sigma);
 	assert_true(fabs(T->v - 0.5) < 1e-6);
 	assert_true(fabs(g->v - OSC_G) < 1e-5);
 	assert_true(fabs(b->sigma - sigma) < 1e-6 * sigma);
@@ -204,9 +204,11 @@ static double arc(double x, double xc, double R, double h)
 static void test_peer_menisci(void **state)
 {
 	(void)state;
-	const char *path = tmp_write("rise.ini", TABLE1 "fluid_rect = 0 0 0.8 0.6\ngravity = 0 -1\nperiodic_x = 0 0.8\n"
-				     "domain = 0 0 0.8 2\nt_end = 1\n\n[verify]\nmethod = menisci\ninner_gap = 0.035 0.155\n"
-				     "outer_gap = 0.195 0.795\nwall_margin = 0.032\navg_window = 1.0\n");
+	const char *path = tmp_write(
+		"rise.ini",
+		TABLE1 "fluid_rect = 0 0 0.8 0.6\ngravity = 0 -1\nperiodic_x = 0 0.8\n"
+		       "domain = 0 0 0.8 2\nt_end = 1\n\n[verify]\nmethod = menisci\ninner_gap = 0.035 0.155\n"
+		       "outer_gap = 0.195 0.795\nwall_margin = 0.032\navg_window = 1.0\n");
 	const char *dir = run_dir("rise/s1");
 	struct pts *P = calloc(1, sizeof *P);
 	assert_non_null(P);
@@ -244,8 +246,9 @@ static void test_peer_menisci(void **state)
 static void test_peer_laplace(void **state)
 {
 	(void)state;
-	const char *path = tmp_write("drops.ini", TABLE1 "fluid_disk = 0 0 0.3\nt_end = 1\n\n[verify]\nmethod = laplace\n"
-				     "radii = 0.1 0.2 0.3\navg_window = 0.5\nsigma_input = 0.05\n");
+	const char *path = tmp_write("drops.ini",
+				     TABLE1 "fluid_disk = 0 0 0.3\nt_end = 1\n\n[verify]\nmethod = laplace\n"
+					    "radii = 0.1 0.2 0.3\navg_window = 0.5\nsigma_input = 0.05\n");
 	struct pts *P = calloc(1, sizeof *P);
 	assert_non_null(P);
 	const double radii[] = { 0.1, 0.2, 0.3 };
@@ -271,7 +274,7 @@ static void test_peer_laplace(void **state)
 	print_message("  synthetic drops: sigma %.9f (0.05), intercept %.9f (0.3)\n", b->sigma, c->v);
 	assert_true(fabs(b->sigma - 0.05) < 1e-9);
 	assert_true(fabs(c->v - 0.3) < 1e-9);
-	assert_true(isnan(e->v));   /* the energy route: not applicable */
+	assert_true(isnan(e->v)); /* the energy route: not applicable */
 	assert_true(fabs(vv_get(b, "sigma_over_input")->v - 1) < 1e-7);
 	judged_free(j);
 }
@@ -299,8 +302,9 @@ static void test_peer_missing(void **state)
 	assert_int_equal(system(cmd), 0);
 	expect_error(osc_case(), "run.json: missing", "drop/s1");
 	/* the capillary pressure without the code's pressure */
-	const char *path = tmp_write("drops.ini", TABLE1 "fluid_disk = 0 0 0.3\nt_end = 1\n\n[verify]\nmethod = laplace\n"
-				     "radii = 0.1\navg_window = 0.5\n");
+	const char *path = tmp_write("drops.ini",
+				     TABLE1 "fluid_disk = 0 0 0.3\nt_end = 1\n\n[verify]\nmethod = laplace\n"
+					    "radii = 0.1\navg_window = 0.5\n");
 	struct pts *P = calloc(1, sizeof *P);
 	assert_non_null(P);
 	disk(P, 0.1, 0);

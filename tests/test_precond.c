@@ -10,7 +10,7 @@
 #include "operators.h"
 #include "testutil.h"
 
-#define TOL 1e-12   /* the case default (case_keys.c says why) */
+#define TOL 1e-12 /* the case default (case_keys.c says why) */
 
 static int mpi_setup(void **state)
 {
@@ -88,12 +88,18 @@ static void solves_agree(const char *a, const char *b,
 		double rel = sqrt(linsolve_dot(Ad, Ad, N) / linsolve_dot(b1, b1, N));
 		double dx = sqrt(linsolve_dot(d, d, N) / linsolve_dot(x1, x1, N));
 		print_message("  scene %d (%zu particles): CR iterations %d and %d; ||A dx|| / ||b|| %.2e, "
-			      "||dx|| / ||x|| %.2e\n", q, s1.P.n, it1, it2, rel, dx);
+			      "||dx|| / ||x|| %.2e\n",
+			      q, s1.P.n, it1, it2, rel, dx);
 		assert_true(rel <= 2 * TOL);
 		assert_true(it2 <= it1 + 1);
 		if (check)
 			check(&s1, &s2, it1, it2);
-		free(x1); free(x2); free(b1); free(b2); free(d); free(Ad);
+		free(x1);
+		free(x2);
+		free(b1);
+		free(b2);
+		free(d);
+		free(Ad);
 		sim_free(&s1);
 		sim_free(&s2);
 	}
@@ -101,7 +107,9 @@ static void solves_agree(const char *a, const char *b,
 
 static void amg_check(const struct sim *sa, const struct sim *sb, int ita, int itb)
 {
-	(void)sa; (void)ita; (void)itb;
+	(void)sa;
+	(void)ita;
+	(void)itb;
 	assert_int_equal(sb->precond, PRECOND_WOODBURY_AMG);
 	print_message("    AMG: %.1f CG per S^-1\n", woodbury_inner_iterations(sb->pc));
 }
@@ -121,7 +129,7 @@ static void test_amg_momentum(void **state)
 	(void)state;
 	struct sim s;
 	sim_from_text(&s, TABLE1 "fluid_disk = 0 0 0.05\nt_end = 1\ntranslate = 0.3 0.1\nomega = 2\n"
-		      "strain_rate = 0.5\ndomain = -1 -1 1 1\npreconditioner = woodbury_amg\n");
+				 "strain_rate = 0.5\ndomain = -1 -1 1 1\npreconditioner = woodbury_amg\n");
 	struct diag d;
 	struct mpf_error err = { 0 };
 	sim_diagnose(&s, &d);

@@ -57,7 +57,9 @@ static void test_momentum(void **state)
 	const double bound[] = { 1e-10, 1e-10, 8e-9 };
 	for (int q = 0; q < 3; q++) {
 		char text[1024];
-		snprintf(text, sizeof text, "%stranslate = 0.3 0.1\nomega = 2\nstrain_rate = 0.5\ndomain = -1 -1 1 1\n%s\n", DROP, variants[q]);
+		snprintf(text, sizeof text,
+			 "%stranslate = 0.3 0.1\nomega = 2\nstrain_rate = 0.5\ndomain = -1 -1 1 1\n%s\n", DROP,
+			 variants[q]);
 		struct budget b;
 		run(text, 300, &b);
 		double dp = fabs(b.p1 - b.p0) / b.p0, dl = fabs(b.l1 - b.l0) / fabs(b.l0);
@@ -92,9 +94,12 @@ static void test_energy_budget_order(void **state)
 static void test_energy_with_surface_tension(void **state)
 {
 	(void)state;
-	const char *variants[] = { "integrator = symplectic", "integrator = implicit_strain",
-				   "integrator = full_implicit", "reading = S",
-				   "reading = S\nintegrator = implicit_strain", "reading = S\nintegrator = full_implicit" };
+	const char *variants[] = { "integrator = symplectic",
+				   "integrator = implicit_strain",
+				   "integrator = full_implicit",
+				   "reading = S",
+				   "reading = S\nintegrator = implicit_strain",
+				   "reading = S\nintegrator = full_implicit" };
 	for (int q = 0; q < 6; q++) {
 		char text[1024];
 		snprintf(text, sizeof text, "%sstrain_rate = 1\n%s\n", DROP, variants[q]);
@@ -122,8 +127,10 @@ static void full_implicit_case(const char *extra)
 {
 	struct budget b;
 	char text[1024];
-	snprintf(text, sizeof text, "%sstrain_rate = 1\ntranslate = 0.3 0.1\ndomain = -1 -1 1 1\n"
-		 "integrator = full_implicit\n%s\n", DROP, extra);
+	snprintf(text, sizeof text,
+		 "%sstrain_rate = 1\ntranslate = 0.3 0.1\ndomain = -1 -1 1 1\n"
+		 "integrator = full_implicit\n%s\n",
+		 DROP, extra);
 	struct sim s;
 	sim_from_text(&s, text);
 	if (s.st->pair)
@@ -139,9 +146,10 @@ static void full_implicit_case(const char *extra)
 		rise = fmax(rise, d.ekin + d.ep + d.es + d.eg + d.dissipated - e0);
 	}
 	double dp = fabs(hypot(d.px, d.py) - p0) / p0;
-	print_message("  full_implicit [%s]: largest rise of E + D %.2e of E0, |dP|/P %.2e, %.1f CR iterations per step\n",
-		      extra, rise / e0, dp, (double)s.iters_total / 200);
-	assert_true(rise <= 1e-6 * fabs(e0));  /* a pair model's E0 is a negative binding energy */
+	print_message(
+		"  full_implicit [%s]: largest rise of E + D %.2e of E0, |dP|/P %.2e, %.1f CR iterations per step\n",
+		extra, rise / e0, dp, (double)s.iters_total / 200);
+	assert_true(rise <= 1e-6 * fabs(e0)); /* a pair model's E0 is a negative binding energy */
 	assert_true(dp <= 1e-10);
 	/* the Newton iterates' list checks count in search and not in solve: counted in
 	   both, run.json's "fields" = neighbour - search would go negative */
@@ -176,8 +184,10 @@ static void test_linear_newton(void **state)
 	struct sim s[3];
 	for (int q = 0; q < 3; q++) {
 		char text[1024];
-		snprintf(text, sizeof text, "%sstrain_rate = 1\ntranslate = 0.3 0.1\ndomain = -1 -1 1 1\n"
-			 "integrator = full_implicit\n%s\n", DROP, modes[q]);
+		snprintf(text, sizeof text,
+			 "%sstrain_rate = 1\ntranslate = 0.3 0.1\ndomain = -1 -1 1 1\n"
+			 "integrator = full_implicit\n%s\n",
+			 DROP, modes[q]);
 		sim_from_text(&s[q], text);
 	}
 	struct diag d;
@@ -239,9 +249,14 @@ static void test_full_hessian(void **state)
 	/* the pair models at the strength of sigma = 0.076 (sim_calibrate_pair), where their
 	   force is of the size of the many-body one; also with kappa = 0, where the strain
 	   term, whose Hessian dominates the product under reading N, does not hide theirs */
-	const char *variants[] = { "", "ps_clip = yes", "ns0_self = yes", "strain_clip = no",
-				   "normalisation = N0", "surface_model = none",
-				   "surface_model = pairwise\npair_strength = 1", "surface_model = tm\npair_strength = 1",
+	const char *variants[] = { "",
+				   "ps_clip = yes",
+				   "ns0_self = yes",
+				   "strain_clip = no",
+				   "normalisation = N0",
+				   "surface_model = none",
+				   "surface_model = pairwise\npair_strength = 1",
+				   "surface_model = tm\npair_strength = 1",
 				   "surface_model = pairwise\npair_strength = 1\nkappa = 0\nlambda = 100",
 				   "surface_model = tm\npair_strength = 1\nkappa = 0\nlambda = 100" };
 	for (size_t q = 0; q < sizeof variants / sizeof variants[0]; q++) {

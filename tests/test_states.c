@@ -39,9 +39,10 @@ static void write_file(const char *dir, const char *name, const char *text)
 static void run_json(const char *dir, const char *status, double wall, long fluid)
 {
 	char text[512];
-	snprintf(text, sizeof text, "{\n  \"name\": \"x\",\n  \"status\": \"%s\",\n  \"message\": \"\",\n"
-		 "  \"wall_s\": %.4f,\n  \"particles\": %ld,\n  \"fluid\": %ld,\n  \"t\": 3\n}\n", status, wall, fluid,
-		 fluid);
+	snprintf(text, sizeof text,
+		 "{\n  \"name\": \"x\",\n  \"status\": \"%s\",\n  \"message\": \"\",\n"
+		 "  \"wall_s\": %.4f,\n  \"particles\": %ld,\n  \"fluid\": %ld,\n  \"t\": 3\n}\n",
+		 status, wall, fluid, fluid);
 	write_file(dir, "run.json", text);
 }
 
@@ -123,10 +124,10 @@ static void test_film_states(void **state)
 	film_run("fs/settle_s1", 0.0, 2, 1);
 	film_run("fs/settle_s2", 0.002, 2, 2);
 	film_run("fs/none_s1", 0.01, 3, 3);
-	write_file("fs/settle_s3", "run.json", "{}\n");   /* no series.csv, no final.vtk: skipped */
+	write_file("fs/settle_s3", "run.json", "{}\n"); /* no series.csv, no final.vtk: skipped */
 	struct data_text t;
 	char *out = states_of("fs", 1, 3, &t);
-	const double off[3] = { 0.01, 0.0, 0.002 };   /* glob order: none_s1, settle_s1, settle_s2 */
+	const double off[3] = { 0.01, 0.0, 0.002 }; /* glob order: none_s1, settle_s1, settle_s2 */
 	const int faces[3][2] = { { 3, 3 }, { 1, 2 }, { 2, 2 } };
 	for (size_t r = 0; r < 3; r++) {
 		assert_string_equal(data_text_get(&t, r, 0), r ? "settle" : "none");
@@ -143,12 +144,13 @@ static void test_film_states(void **state)
 	/* settle: stress 0.075 and 0.077 (sd 0.001 sqrt 2); its faces have 1, 2, 2 and 2 */
 	char want[1024];
 	double m = 0.076, sd = sqrt(2 * 0.001 * 0.001);
-	snprintf(want, sizeof want,
-		 "none (1 runs): stress over the last 1.0 %.4f, sd 0.0000, se 0.0000; energy 0.06000, sd 0.00000; faces: 2 "
-		 "with 3 surface particles\n"
-		 "settle (2 runs): stress over the last 1.0 %.4f, sd %.4f, se %.4f; energy 0.06000, sd 0.00000; faces: 1 "
-		 "with 1 surface particles 3 with 2 surface particles\n",
-		 0.085, m, sd, sd / sqrt(2));
+	snprintf(
+		want, sizeof want,
+		"none (1 runs): stress over the last 1.0 %.4f, sd 0.0000, se 0.0000; energy 0.06000, sd 0.00000; faces: 2 "
+		"with 3 surface particles\n"
+		"settle (2 runs): stress over the last 1.0 %.4f, sd %.4f, se %.4f; energy 0.06000, sd 0.00000; faces: 1 "
+		"with 1 surface particles 3 with 2 surface particles\n",
+		0.085, m, sd, sd / sqrt(2));
 	assert_string_equal(out, want);
 	assert_string_equal(slurp(path_in("fs", "film_states.txt")), want);
 	free(out);
@@ -172,9 +174,10 @@ static void test_drop_states(void **state)
 		char dir[64];
 		snprintf(dir, sizeof dir, "ds/R0.2_s%d", k + 1);
 		run_json(dir, "ok", 5.0, N);
-		write_file(dir, "case.txt", "dt = 0.001\nl0 = 0.02\nmass = 0.0004\nmu = 1e-10\nre = 0.03\nres = 0.064\n"
-					    "a = 0.01\ntable1_kappa = 100\ntable1_lambda = 10000\nfluid_disk = 0 0 0.2\n"
-					    "t_end = 3\n");
+		write_file(dir, "case.txt",
+			   "dt = 0.001\nl0 = 0.02\nmass = 0.0004\nmu = 1e-10\nre = 0.03\nres = 0.064\n"
+			   "a = 0.01\ntable1_kappa = 100\ntable1_lambda = 10000\nfluid_disk = 0 0 0.2\n"
+			   "t_end = 3\n");
 		char *text = malloc(1 << 16);
 		assert_non_null(text);
 		size_t at = (size_t)snprintf(text, 1 << 16, "t,n_surf,pm_int,es,ep\n");
@@ -209,16 +212,20 @@ static void test_drop_states(void **state)
 static void variant_run(const char *dir, const char *status, double t_end, double off, int film)
 {
 	run_json(dir, status, 12.5, 314);
-	write_file(dir, "case.txt", film ? TABLE1 "fluid_rect = 0 0 0.2 0.3\nperiodic_x = 0 0.2\nt_end = 2\n"
-					 : TABLE1 "fluid_disk = 0 0 0.1\nt_end = 2\n");
+	write_file(dir, "case.txt",
+		   film ? TABLE1 "fluid_rect = 0 0 0.2 0.3\nperiodic_x = 0 0.2\nt_end = 2\n"
+			: TABLE1 "fluid_disk = 0 0 0.1\nt_end = 2\n");
 	char *text = malloc(1 << 17);
 	assert_non_null(text);
 	size_t at = (size_t)snprintf(text, 1 << 17, "t,etotal,emech,dmin,es,ep,piyy,pixx,p_int,pm_int,p_layer\n");
 	for (int q = 0; q <= (int)lround(t_end * 100); q++) {
 		double t = 0.01 * q;
 		at += (size_t)snprintf(text + at, (1 << 17) - at, "%g,%g,0.1,%g,%.12g,%.12g,0,%.12g,1,2,3\n", t,
-				       q == 50 ? 0.102 : q > 50 ? 0.1005 : 0.1, q == 100 ? 0.6 : 0.9,
-				       0.05 * 2 * FILM_LX, 0.015 * 2 * FILM_LX, -(0.1 + off) * 2 * FILM_LX);
+				       q == 50  ? 0.102
+				       : q > 50 ? 0.1005
+						: 0.1,
+				       q == 100 ? 0.6 : 0.9, 0.05 * 2 * FILM_LX, 0.015 * 2 * FILM_LX,
+				       -(0.1 + off) * 2 * FILM_LX);
 	}
 	write_file(dir, "series.csv", text);
 	free(text);
@@ -251,7 +258,8 @@ static void test_variant_row(void **state)
 	/* a failed drop, and a film shorter than 1.0 */
 	variant_run("sv/b/film", "ok", 0.9, 0.0, 1);
 	variant_run("sv/b/drop", "failed", 2, 0.0, 0);
-	snprintf(want, sizeof want, "b,\" drop failed;\",nan,nan,%.5g,%.5g,%.5g,nan,0.02,nan,0.6,25\n", R, 2 * R, 3 * R);
+	snprintf(want, sizeof want, "b,\" drop failed;\",nan,nan,%.5g,%.5g,%.5g,nan,0.02,nan,0.6,25\n", R, 2 * R,
+		 3 * R);
 	assert_string_equal(row_of("sv/b", "b", ""), want);
 	/* no film folder at all (mpf refused its case): failed, no measures, the drop's wall */
 	variant_run("sv/c/drop", "ok", 2, 0.0, 0);
@@ -285,8 +293,9 @@ static void test_adopt(void **state)
 	assert_int_equal(n, 5);
 	struct data_text t;
 	assert_int_equal(data_text_read(out, &t, &err), MPF_OK);
-	int cs = data_text_col(&t, "state"), cb = data_text_col(&t, "budget_ok"), cc = data_text_col(&t, "no_clustering"),
-	    ca = data_text_col(&t, "candidate"), cp = data_text_col(&t, "virial_vs_film_pct");
+	int cs = data_text_col(&t, "state"), cb = data_text_col(&t, "budget_ok"),
+	    cc = data_text_col(&t, "no_clustering"), ca = data_text_col(&t, "candidate"),
+	    cp = data_text_col(&t, "virial_vs_film_pct");
 	assert_true(cs > 0 && cb > 0 && cc > 0 && ca > 0 && cp > 0);
 	const char *want[5][4] = { { "runs", "no", "yes", "no" },
 				   { "runs", "yes", "yes", "yes" },
@@ -337,7 +346,7 @@ static int settling_study(const char *sub, const char *longname, const char *con
 }
 
 /* a drop's case with l0 = 0.02 */
-#define DROP_L0_002 \
+#define DROP_L0_002                                                                            \
 	"dt = 0.001\nl0 = 0.02\nmass = 0.0004\nmu = 1e-10\nre = 0.03\nres = 0.064\na = 0.01\n" \
 	"table1_kappa = 100\ntable1_lambda = 10000\nfluid_disk = 0 0 0.2\nt_end = 8\n"
 
@@ -385,7 +394,7 @@ static void test_settling(void **state)
 	settling_run("se/R0.2_s1", N[0], Rg[0], 0.01);
 	settling_run("se/R0.2_s2", N[0], Rg[0], -0.01);
 	settling_run("se/R0.3_s1", N[1], Rg[1], 0.0);
-	run_json("se/R0.3_s2", "ok", 1.0, 5);   /* no series.csv: left out */
+	run_json("se/R0.3_s2", "ok", 1.0, 5); /* no series.csv: left out */
 	const char *names[4] = { "R0.2_s1", "R0.2_s2", "R0.3_s1", "R0.3_s2" };
 	struct mpf_error err = { 0 };
 	char *echo;
@@ -473,8 +482,10 @@ static void test_protocol(void **state)
 	data_text_free(&t);
 	char want[512];
 	double sd = 0.02;
-	snprintf(want, sizeof want, "protocol (3 runs): p_mech 0.5200, sd %.4f; long run without it (t = 6): 0.6000 +- "
-		 "0.0010; difference 0.0800 = %.1f combined sd\n", sd, 0.08 / sqrt(sd * sd * (1 + 1.0 / 3) + 1e-6));
+	snprintf(want, sizeof want,
+		 "protocol (3 runs): p_mech 0.5200, sd %.4f; long run without it (t = 6): 0.6000 +- "
+		 "0.0010; difference 0.0800 = %.1f combined sd\n",
+		 sd, 0.08 / sqrt(sd * sd * (1 + 1.0 / 3) + 1e-6));
 	assert_string_equal(sum, want);
 	assert_string_equal(slurp(path_in("pr", "protocol.txt")), want);
 	free(sum);

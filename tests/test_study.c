@@ -19,7 +19,7 @@
 #include "testutil.h"
 #include "vv_study.h"
 
-#define HEAD                                                                                                   \
+#define HEAD                                                                                                       \
 	"experiment,scene,model,integrator,l0,dt,res,R,status,cause,t_fail,sigma,sigma_err,wall_s,particle_steps," \
 	"dmin,nn_spread,mom_drift,com_dev,area_ratio,p_int,p_int_err,p_eq6,err_theory,err_ref,dir\n"
 /* experiment, scene, model, integrator, l0, dt, res, R, status, cause, t_fail */
@@ -56,38 +56,54 @@ static void test_study_analysis(void **state)
 	/* the pairwise drops on P = 0.088 / R + 0.35 exactly, the many-body ones on
 	   P = 0.1 / R; the resolution sweep sigma = 0.1 + 2 l0^1.5 */
 	tmp_write("study/calibration.csv", "model,target,target_err\nmanybody,0.1,0.001\n");
-	tmp_write("study/methods.csv",
-		  HEAD
-		  /* 0 */ ROW("bulk", "drop_rest", "pairwise", "symplectic", "0.01", "0.001", "0.032", "0.1", "ok", "none")
-		  "nan,nan,10,1e5,0.9,0.02,nan,nan,0.97,1.23,0.01,nan,nan,nan,\n"
-		  /* 1 */ ROW("bulk", "drop_rest", "pairwise", "symplectic", "0.01", "0.001", "0.032", "0.2", "ok", "none")
-		  "nan,nan,10,1e5,0.9,0.02,nan,nan,0.95,0.79,0.01,nan,nan,nan,\n"
-		  /* 2 */ ROW("bulk", "drop_rest", "pairwise", "symplectic", "0.01", "0.001", "0.032", "0.4", "ok", "none")
-		  "nan,nan,10,1e5,0.9,0.02,nan,nan,0.90,0.57,0.01,0.8,nan,nan,\n"
-		  /* 3 */ ROW("bulk", "drop_rest", "manybody", "symplectic", "0.01", "0.001", "0.032", "0.1", "ok", "none")
-		  "nan,nan,10,1e5,0.9,0.02,nan,nan,0.99,1.0,0.01,nan,nan,nan,\n"
-		  /* 4 */ ROW("bulk", "drop_rest", "manybody", "symplectic", "0.01", "0.001", "0.032", "0.2", "ok", "none")
-		  "nan,nan,10,1e5,0.9,0.02,nan,nan,0.98,0.5,0.01,nan,nan,nan,\n"
-		  /* 5 */ ROW("bulk", "drop_rest", "manybody", "symplectic", "0.01", "0.001", "0.032", "0.4", "failed", "nan")
-		  "nan,nan,10,1e5,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan,\n"
-		  /* 6-8: the stability map, l0 = 0.01 */
-		  ROW("dt", "film", "manybody", "symplectic", "0.01", "0.001", "0.032", "nan", "ok", "none")
-		  "0.1,0.001,10,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,nan,nan,\n"
-		  ROW("dt", "film", "manybody", "symplectic", "0.01", "0.004", "0.032", "nan", "failed", "energy")
-		  "0.1,0.001,10,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,nan,nan,\n"
-		  ROW("dt", "film", "manybody", "symplectic", "0.01", "0.002", "0.032", "nan", "ok", "none")
-		  "0.1,0.001,10,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,nan,nan,\n"
-		  /* 9-12: the resolution sweep, with the cost and error the front is made of */
-		  ROW("resolution", "film", "manybody", "symplectic", "0.04", "0.001", "0.032", "nan", "ok", "none")
-		  "0.116,0.001,1,1e3,0.9,0.02,nan,nan,nan,nan,nan,nan,0.16,0.1,\n"
-		  ROW("resolution", "film", "manybody", "symplectic", "0.02", "0.001", "0.032", "nan", "ok", "none")
-		  "0.10565685,0.001,8,1e4,0.9,0.02,nan,nan,nan,nan,nan,nan,0.05,0.1,\n"
-		  ROW("resolution", "film", "manybody", "symplectic", "0.005", "0.001", "0.032", "nan", "ok", "none")
-		  "0.10070711,0.001,512,1e6,0.9,0.02,nan,nan,nan,nan,nan,nan,0.08,0.1,\n"
-		  ROW("resolution", "film", "manybody", "symplectic", "0.01", "0.001", "0.032", "nan", "ok", "none")
-		  "0.102,0.001,64,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,0.01,0.1,\n");
+	tmp_write(
+		"study/methods.csv",
+		HEAD
+			/* 0 */ ROW("bulk", "drop_rest", "pairwise", "symplectic", "0.01", "0.001", "0.032", "0.1",
+				    "ok", "none") "nan,nan,10,1e5,0.9,0.02,nan,nan,0.97,1.23,0.01,nan,nan,nan,\n"
+		/* 1 */ ROW("bulk", "drop_rest", "pairwise", "symplectic", "0.01", "0.001", "0.032", "0.2", "ok",
+			    "none") "nan,nan,10,1e5,0.9,0.02,nan,nan,0.95,0.79,0.01,nan,nan,nan,\n"
+		/* 2 */ ROW("bulk", "drop_rest", "pairwise", "symplectic", "0.01", "0.001", "0.032", "0.4", "ok",
+			    "none") "nan,nan,10,1e5,0.9,0.02,nan,nan,0.90,0.57,0.01,0.8,nan,nan,\n"
+		/* 3 */ ROW("bulk", "drop_rest", "manybody", "symplectic", "0.01", "0.001", "0.032", "0.1", "ok",
+			    "none") "nan,nan,10,1e5,0.9,0.02,nan,nan,0.99,1.0,0.01,nan,nan,nan,\n"
+		/* 4 */ ROW("bulk", "drop_rest", "manybody", "symplectic", "0.01", "0.001", "0.032", "0.2", "ok",
+			    "none") "nan,nan,10,1e5,0.9,0.02,nan,nan,0.98,0.5,0.01,nan,nan,nan,\n"
+		/* 5 */ ROW("bulk", "drop_rest", "manybody", "symplectic", "0.01", "0.001", "0.032", "0.4", "failed",
+			    "nan") "nan,nan,10,1e5,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan,\n"
+		/* 6-8: the stability map, l0 = 0.01 */
+		ROW("dt", "film", "manybody", "symplectic", "0.01", "0.001", "0.032", "nan", "ok", "none") "0.1,0.001,10,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,nan,nan,\n" ROW(
+			"dt", "film", "manybody", "symplectic", "0.01", "0.004", "0.032", "nan", "failed",
+			"energy") "0.1,0.001,10,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,nan,nan,\n" ROW("dt", "film",
+												     "manybody",
+												     "symplectic",
+												     "0.01", "0.002",
+												     "0.032", "nan",
+												     "ok",
+												     "none") "0.1,0.001,10,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,nan,nan,\n"
+		/* 9-12: the resolution sweep, with the cost and error the front is made of */
+		ROW("resolution", "film", "manybody", "symplectic", "0.04", "0.001", "0.032", "nan", "ok", "none") "0.116,0.001,1,1e3,0.9,0.02,nan,nan,nan,nan,nan,nan,0.16,0.1,\n" ROW(
+			"resolution", "film", "manybody", "symplectic", "0.02", "0.001", "0.032", "nan", "ok",
+			"none") "0.10565685,0.001,8,1e4,0.9,0.02,nan,nan,nan,nan,nan,nan,0.05,0.1,\n" ROW("resolution",
+													  "film",
+													  "manybody",
+													  "symplectic",
+													  "0.005",
+													  "0.001",
+													  "0.032",
+													  "nan", "ok",
+													  "none") "0.10070711,0.001,512,1e6,0.9,0.02,nan,nan,nan,nan,nan,nan,0.08,0.1,\n" ROW("resolution",
+																							      "film",
+																							      "manybody",
+																							      "symplectic",
+																							      "0.01",
+																							      "0.001",
+																							      "0.032",
+																							      "nan",
+																							      "ok",
+																							      "none") "0.102,0.001,64,1e5,0.9,0.02,nan,nan,nan,nan,nan,nan,0.01,0.1,\n");
 	const char *table = tmp_write("table1.ini", TABLE1);
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	assert_int_equal(vv_study_write(dir, table, &err), MPF_OK);
 	char path[400];
 	snprintf(path, sizeof path, "%s/analysis.json", dir);
@@ -127,7 +143,7 @@ static void test_study_analysis(void **state)
 	assert_true(fabs(num(a, "resolution.scenes.0.order_richardson") - 1.5) < 1e-4);
 	assert_true(fabs(num(a, "resolution.scenes.0.sigma_inf") - 0.1) < 1e-7);
 	assert_true(json_object_get_boolean(get(a, "resolution.scenes.0.monotone")));
-	assert_int_equal(json_object_get_int(get(a, "resolution.scenes.0.converging.0")), 11);   /* finest first */
+	assert_int_equal(json_object_get_int(get(a, "resolution.scenes.0.converging.0")), 11); /* finest first */
 
 	/* the front by cost: 1 s (0.16), 8 s (0.05), 64 s (0.01) on it, 512 s (0.08) not;
 	   the paper's setting (l0 = 0.01, dt = 0.001, r_es = 0.032) is on it */
@@ -143,7 +159,8 @@ static void test_study_analysis(void **state)
 	json_object_put(a);
 
 	/* a malformed row: the error names the file's line, and the old analysis is gone */
-	tmp_write("study/methods.csv", HEAD "bulk,drop_rest,manybody,a,b,c,d,e,f,g,h,i,j,k,l,m,n,o,p,q,r,s,t,u,v,w,x,y\n");
+	tmp_write("study/methods.csv",
+		  HEAD "bulk,drop_rest,manybody,a,b,c,d,e,f,g,h,i,j,k,l,m,n,o,p,q,r,s,t,u,v,w,x,y\n");
 	assert_int_not_equal(vv_study_write(dir, table, &err), MPF_OK);
 	assert_non_null(strstr(err.msg, "methods.csv:2:"));
 	FILE *f = fopen(path, "r");

@@ -12,8 +12,10 @@
    strain term is active (compressed pairs) and no lattice symmetry helps. */
 static const char *patch(const char *extra, char *buf, size_t n)
 {
-	snprintf(buf, n, "%sfluid_rect = 0 0.04 0.10 0.10\nwall_rect = -0.04 0 0.14 0.04\n"
-		 "jitter = 0.2\nseed = 7\nt_end = 1\n%s\n", TABLE1, extra);
+	snprintf(buf, n,
+		 "%sfluid_rect = 0 0.04 0.10 0.10\nwall_rect = -0.04 0 0.14 0.04\n"
+		 "jitter = 0.2\nseed = 7\nt_end = 1\n%s\n",
+		 TABLE1, extra);
 	return buf;
 }
 
@@ -72,7 +74,7 @@ static void check_gradients(const char *extra)
 	int compressed = 0;
 	for (size_t i = 0; i < n; i++)
 		compressed += s.P.eps[i] > 0;
-	assert_true(compressed > 5);  /* the kappa term is really exercised */
+	assert_true(compressed > 5); /* the kappa term is really exercised */
 	double ep = gradient_error(&s, energy_p, fx, fy);
 	print_message("  [%s] surface %.2e  strain %.2e\n", extra, es, ep);
 	assert_true(es <= 1e-6);
@@ -83,7 +85,11 @@ static void check_gradients(const char *extra)
 	sim_free(&s);
 }
 
-static void test_gradients_default(void **state) { (void)state; check_gradients(""); }
+static void test_gradients_default(void **state)
+{
+	(void)state;
+	check_gradients("");
+}
 static void test_gradients_choices(void **state)
 {
 	(void)state;
@@ -112,10 +118,11 @@ static void test_flat_surface(void **state)
 	for (int self = 0; self < 2; self++) {
 		struct sim s;
 		char text[1024];
-		snprintf(text, sizeof text, "%sfluid_rect = 0 0 0.4 0.3\nperiodic_x = 0 0.4\nt_end = 1\nns0_self = %s\n",
-			 TABLE1, self ? "yes" : "no");
+		snprintf(text, sizeof text,
+			 "%sfluid_rect = 0 0 0.4 0.3\nperiodic_x = 0 0.4\nt_end = 1\nns0_self = %s\n", TABLE1,
+			 self ? "yes" : "no");
 		sim_from_text(&s, text);
-		double e = s.st->energy(&s, NULL) / (2 * 0.4);  /* two surfaces of length 0.4 */
+		double e = s.st->energy(&s, NULL) / (2 * 0.4); /* two surfaces of length 0.4 */
 		double top = 0, second = 0;
 		for (size_t i = 0; i < s.P.nf; i++) {
 			if (fabs(s.P.y[i] - 0.29) < 1e-9)
@@ -123,9 +130,9 @@ static void test_flat_surface(void **state)
 			if (fabs(s.P.y[i] - 0.28) < 1e-9)
 				second = s.P.rhos[i];
 		}
-		print_message("  self=%d: surface energy %.5f per length, rho_s layer1 %.4f layer2 %.4f\n",
-			      self, e, top, second);
-		assert_close(e, expect[self], 0.0005);  /* docs/model.md quotes 2 digits */
+		print_message("  self=%d: surface energy %.5f per length, rho_s layer1 %.4f layer2 %.4f\n", self, e,
+			      top, second);
+		assert_close(e, expect[self], 0.0005); /* docs/model.md quotes 2 digits */
 		if (!self) {
 			assert_true(top < s.c.surface_threshold);
 			assert_true(second > s.c.surface_threshold);

@@ -19,15 +19,15 @@
 static const char *const pair_models[] = { "pairwise", "tm" };
 
 /* a periodic film on the perfect lattice, free top and bottom (as test_surface.c) */
-#define SLAB_LX 0.4
-#define SLAB "fluid_rect = 0 0 0.4 0.3\nperiodic_x = 0 0.4\nt_end = 1\n"
-#define SLAB_TOP 0.29   /* the last row of sites */
+#define SLAB_LX  0.4
+#define SLAB     "fluid_rect = 0 0 0.4 0.3\nperiodic_x = 0 0.4\nt_end = 1\n"
+#define SLAB_TOP 0.29 /* the last row of sites */
 
 static void sim_model(struct sim *s, const char *geometry, const char *model, const char *extra)
 {
 	char text[2048];
-	snprintf(text, sizeof text, "%s%ssurface_model = %s\npair_strength = 1\ncsf_sigma = %g\n%s\n", TABLE1,
-		 geometry, model, SIGMA_MANYBODY, extra);
+	snprintf(text, sizeof text, "%s%ssurface_model = %s\npair_strength = 1\ncsf_sigma = %g\n%s\n", TABLE1, geometry,
+		 model, SIGMA_MANYBODY, extra);
 	sim_from_text(s, text);
 	if (s->st->pair)
 		sim_calibrate_pair(s, SIGMA_MANYBODY);
@@ -147,7 +147,7 @@ static void test_lattice_bulk_force(void **state)
 		assert_true(fin <= 1e-12 * fall);
 		if (m == 3) {
 			assert_true(nin * s.k.res <= 1e-12);
-			assert_true(fin == 0.0);  /* no valid normal, no curvature, no force */
+			assert_true(fin == 0.0); /* no valid normal, no curvature, no force */
 		}
 		free(fx);
 		free(fy);
@@ -187,12 +187,14 @@ static void test_bulk_virial_pressure(void **state)
 				pmax = fmax(pmax, s.P.pm[i]);
 			}
 		if (!s.st->pair) {
-			print_message("  [%s] bulk p_mech in [%.2e, %.2e] (sigma / res = %.3g)\n", models[m], pmin, pmax, scale);
+			print_message("  [%s] bulk p_mech in [%.2e, %.2e] (sigma / res = %.3g)\n", models[m], pmin,
+				      pmax, scale);
 			assert_true(fmax(fabs(pmin), fabs(pmax)) <= 1e-12 * scale);
 		} else {
 			double want = -kernel_lattice_sum(s.k.l0, s.k.res, pair_rt, &s) / (2.0 * MPF_DIM * s.k.V);
-			print_message("  [%s] bulk p_mech %.5g (lattice sum %.5g) = %.2f sigma / res = %.1f sigma / R(0.1)\n",
-				      models[m], pmin, want, pmin / scale, pmin / (SIGMA_MANYBODY / 0.1));
+			print_message(
+				"  [%s] bulk p_mech %.5g (lattice sum %.5g) = %.2f sigma / res = %.1f sigma / R(0.1)\n",
+				models[m], pmin, want, pmin / scale, pmin / (SIGMA_MANYBODY / 0.1));
 			assert_close(pmin, want, 1e-10 * fabs(want));
 			assert_close(pmax, want, 1e-10 * fabs(want));
 			assert_true(want < 0);
@@ -299,8 +301,8 @@ static void test_csf_disk(void **state)
 		}
 		double net = hypot(px, py) / fabs_sum;
 		print_message("  csf disk%s: %ld surface particles, kappa R in [%.3f, %.3f], mean %.4f; "
-			      "%ld outward; |sum F| / sum |F| %.2e\n", jit ? " (jittered)" : "", ns, kmin * R,
-			      kmax * R, ksum / ns * R, outward, net);
+			      "%ld outward; |sum F| / sum |F| %.2e\n",
+			      jit ? " (jittered)" : "", ns, kmin * R, kmax * R, ksum / ns * R, outward, net);
 		assert_true(ns > 40);
 		if (!jit) {
 			assert_true(kmin > 0);
@@ -345,27 +347,23 @@ static void test_refused(void **state)
 	/* and what they accept */
 	struct sim s;
 	sim_from_text(&s, TABLE1 "fluid_disk = 0 0 0.05\nt_end = 1\nsurface_model = tm\npair_strength = 0.01\n"
-			  "integrator = full_implicit\n");
+				 "integrator = full_implicit\n");
 	sim_free(&s);
 	struct case_params c;
 	struct mpf_error err = { 0 };
 	case_defaults(&c);
 	double g;
 	assert_int_equal(case_load_string(&c, TABLE1 "fluid_disk = 0 0 0.05\nt_end = 1\n", "test", &err), MPF_OK);
-	assert_int_equal(surface_lattice_gamma(&c, &g, &err), MPF_EINPUT);  /* many-body: no pair */
+	assert_int_equal(surface_lattice_gamma(&c, &g, &err), MPF_EINPUT); /* many-body: no pair */
 }
 
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_pair_forms),
-		cmocka_unit_test(test_pair_momentum),
-		cmocka_unit_test(test_lattice_bulk_force),
-		cmocka_unit_test(test_bulk_virial_pressure),
-		cmocka_unit_test(test_calibration),
-		cmocka_unit_test(test_csf_flat_jump),
-		cmocka_unit_test(test_csf_disk),
-		cmocka_unit_test(test_refused),
+		cmocka_unit_test(test_pair_forms),         cmocka_unit_test(test_pair_momentum),
+		cmocka_unit_test(test_lattice_bulk_force), cmocka_unit_test(test_bulk_virial_pressure),
+		cmocka_unit_test(test_calibration),        cmocka_unit_test(test_csf_flat_jump),
+		cmocka_unit_test(test_csf_disk),           cmocka_unit_test(test_refused),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

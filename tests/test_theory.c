@@ -109,8 +109,8 @@ static void test_lattice_tends_to_continuum(void **state)
 			for (int k = 0; k < 3; k++) {
 				struct case_params c;
 				char extra[128];
-				snprintf(extra, sizeof extra, "surface_model = %s\npair_strength = 1\nres = %.17g\n", models[m],
-					 q[k] * 0.01);
+				snprintf(extra, sizeof extra, "surface_model = %s\npair_strength = 1\nres = %.17g\n",
+					 models[m], q[k] * 0.01);
 				table1_case(&c, extra);
 				struct mpf_error err = { 0 };
 				double sc;
@@ -118,8 +118,9 @@ static void test_lattice_tends_to_continuum(void **state)
 				if (theory_continuum(&c, 1e-10, &sc, NULL, &err) || theory_frozen(&c, face, &r, &err))
 					fail_msg("%s", err.msg);
 				double dev = fabs(r.gamma / sc - 1.0);
-				print_message("%-8s (%s) r_es/l0 %4.1f: lattice %.6g continuum %.6g, ratio - 1 = %+.4f\n", models[m],
-					      face ? "11" : "10", q[k], r.gamma, sc, r.gamma / sc - 1.0);
+				print_message(
+					"%-8s (%s) r_es/l0 %4.1f: lattice %.6g continuum %.6g, ratio - 1 = %+.4f\n",
+					models[m], face ? "11" : "10", q[k], r.gamma, sc, r.gamma / sc - 1.0);
 				assert_true(dev < prev);
 				prev = dev;
 			}
@@ -237,7 +238,8 @@ static void test_linear_in_strength(void **state)
 	assert_int_equal(theory_relaxed(&c1, &o, &r1, &err), MPF_OK);
 	assert_int_equal(theory_relaxed(&c3, &o, &r3, &err), MPF_OK);
 	assert_int_equal(theory_relaxed(&c3a, &o, &r3a, &err), MPF_OK);
-	print_message("relaxed: a %.8f, 3a and 3 kappa %.8f, 3a %.8f (over 3)\n", r1.gamma, r3.gamma / 3, r3a.gamma / 3);
+	print_message("relaxed: a %.8f, 3a and 3 kappa %.8f, 3a %.8f (over 3)\n", r1.gamma, r3.gamma / 3,
+		      r3a.gamma / 3);
 	assert_close(r3.gamma, 3.0 * r1.gamma, 1e-6 * r3.gamma);
 	assert_close(r3.stress, 3.0 * r1.stress, 1e-6 * r3.stress);
 	assert_true(r3a.gamma < 3.0 * r1.gamma && r3a.gamma > (1.0 - 0.015) * 3.0 * r1.gamma);
@@ -264,8 +266,10 @@ static void test_virial_is_derivative(void **state)
 	const char *models[] = { "manybody", "pairwise", "tm" };
 	for (int m = 0; m < 3; m++) {
 		char text[1024];
-		snprintf(text, sizeof text, "%sfluid_rect = 0 0 0.12 0.1\nperiodic_x = 0 0.12\nt_end = 1\nsurface_model = %s\n"
-			 "pair_strength = 1\n", TABLE1, models[m]);
+		snprintf(text, sizeof text,
+			 "%sfluid_rect = 0 0 0.12 0.1\nperiodic_x = 0 0.12\nt_end = 1\nsurface_model = %s\n"
+			 "pair_strength = 1\n",
+			 TABLE1, models[m]);
 		struct sim s;
 		sim_from_text(&s, text);
 		double v[3], h = 1e-6;
@@ -286,12 +290,9 @@ static void test_virial_is_derivative(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_quadrature_converges),
-		cmocka_unit_test(test_continuum_self_term),
-		cmocka_unit_test(test_lattice_tends_to_continuum),
-		cmocka_unit_test(test_frozen_face_formulas),
-		cmocka_unit_test(test_relaxed_below_frozen),
-		cmocka_unit_test(test_linear_in_strength),
+		cmocka_unit_test(test_quadrature_converges),       cmocka_unit_test(test_continuum_self_term),
+		cmocka_unit_test(test_lattice_tends_to_continuum), cmocka_unit_test(test_frozen_face_formulas),
+		cmocka_unit_test(test_relaxed_below_frozen),       cmocka_unit_test(test_linear_in_strength),
 		cmocka_unit_test(test_virial_is_derivative),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -19,7 +19,6 @@
 #include "vv.h"
 
 
-
 /* sigma = rho R^3 (omega^2 + gamma^2) / 6, and its error against finite differences */
 /* Eq. (12) in one place: the period of the paper's drop (R = 0.3, rho = 1) at the
    paper's sigma 0.044 is 2 pi sqrt(0.027 / 0.264) = 2.00937 s; sigma from omega_0^2
@@ -76,7 +75,7 @@ static void test_combine(void **state)
 	vv_combine(x3, e3, 3, &m);
 	assert_int_equal(m.n, 2);
 	assert_true(isnan(m.chi2) && m.dof == 0);
-	assert_true(fabs(m.se - 1) < 1e-15);  /* sd = sqrt 2, se = sqrt(2 / 2) */
+	assert_true(fabs(m.se - 1) < 1e-15); /* sd = sqrt 2, se = sqrt(2 / 2) */
 }
 
 /* about normal: the sum of 12 uniforms - 6 */
@@ -143,8 +142,8 @@ static void test_drift(void **state)
 	double t[N], y[N], z[N];
 	for (int i = 0; i < N; i++) {
 		t[i] = 0.01 * i;
-		y[i] = 2 + (i % 2 ? 0.01 : -0.01);    /* noise, no trend */
-		z[i] = 2 + 0.05 * t[i] + (i % 2 ? 0.001 : -0.001);  /* drifts 0.05 = 2.5% */
+		y[i] = 2 + (i % 2 ? 0.01 : -0.01);                 /* noise, no trend */
+		z[i] = 2 + 0.05 * t[i] + (i % 2 ? 0.001 : -0.001); /* drifts 0.05 = 2.5% */
 	}
 	struct vv_tavg a;
 	assert_int_equal(vv_time_average(t, y, N, 0, 1, &a), 0);
@@ -152,8 +151,8 @@ static void test_drift(void **state)
 	assert_int_equal(vv_time_average(t, z, N, 0, 1, &a), 0);
 	assert_true(fabs(a.drift - 0.05) < 1e-3);
 	assert_false(a.settled);
-	assert_true(vv_settled(0.10, 0.01, 2.0));    /* within 3 sqrt(12) se = 0.104 */
-	assert_false(vv_settled(0.11, 0.01, 2.0));   /* beyond that and 1% of 2 */
+	assert_true(vv_settled(0.10, 0.01, 2.0));  /* within 3 sqrt(12) se = 0.104 */
+	assert_false(vv_settled(0.11, 0.01, 2.0)); /* beyond that and 1% of 2 */
 }
 
 static void test_energy_measures(void **state)
@@ -218,7 +217,8 @@ static void test_case_errors(void **state)
 	expect_case_error("method = laplace\nrealisations = 0\n", "bad.ini:15", "'realisations'");
 	expect_case_error("method = laplace\nci_realisations = 2.5\n", "bad.ini:15", "'ci_realisations'");
 	expect_case_error("method = laplace\nradii = 0.1 x\n", "bad.ini:15", "'radii'");
-	expect_case_error("method = oscillation\nfit_t0 = 1\nfit_t1 = 2\ngalilean = moving\n", "bad.ini", "no variant 'moving'");
+	expect_case_error("method = oscillation\nfit_t0 = 1\nfit_t1 = 2\ngalilean = moving\n", "bad.ini",
+			  "no variant 'moving'");
 	expect_case_error("method = laplace\nvariant = a b\n", "bad.ini:15", "'variant'");
 }
 
@@ -282,7 +282,7 @@ static void test_case_runs(void **state)
 	assert_int_equal(vv_case_load(&vc, path, "ci", &err), MPF_OK);
 	assert_false(vv_case_in_subset(&vc));
 	path = tmp_write("bads.ini", case_text("method = film\navg_window = 1\nsubsets = full nightly\n"));
-	err = (struct mpf_error){ 0 };   /* mpf_fail keeps the first error */
+	err = (struct mpf_error){ 0 }; /* mpf_fail keeps the first error */
 	assert_int_not_equal(vv_case_load(&vc, path, "full", &err), MPF_OK);
 	assert_non_null(strstr(err.msg, "'nightly' is not full or ci"));
 }
@@ -292,18 +292,23 @@ static void test_case_end_window(void **state)
 {
 	(void)state;
 	static char text[4096];
-	snprintf(text, sizeof text, TABLE1 "fluid_disk = 0 0 0.05\nt_end = 6\nsettle_until = 1\nend_watch = p_mech\n"
-		 "end_window = 1\n\n[verify]\nmethod = laplace\nradii = 0.1\navg_window = %s\n", "0.5");
+	snprintf(text, sizeof text,
+		 TABLE1 "fluid_disk = 0 0 0.05\nt_end = 6\nsettle_until = 1\nend_watch = p_mech\n"
+			"end_window = 1\n\n[verify]\nmethod = laplace\nradii = 0.1\navg_window = %s\n",
+		 "0.5");
 	struct vv_case vc;
 	struct mpf_error err = { 0 };
 	assert_int_not_equal(vv_case_load(&vc, tmp_write("endw.ini", text), "full", &err), MPF_OK);
 	assert_non_null(strstr(err.msg, "must equal the case's end_window"));
-	snprintf(text, sizeof text, TABLE1 "fluid_disk = 0 0 0.05\nt_end = 6\nsettle_until = 1\nend_watch = p_mech\n"
-		 "end_window = 1\n\n[verify]\nmethod = laplace\nradii = 0.1\navg_window = %s\n", "1");
+	snprintf(text, sizeof text,
+		 TABLE1 "fluid_disk = 0 0 0.05\nt_end = 6\nsettle_until = 1\nend_watch = p_mech\n"
+			"end_window = 1\n\n[verify]\nmethod = laplace\nradii = 0.1\navg_window = %s\n",
+		 "1");
 	assert_int_equal(vv_case_load(&vc, tmp_write("endw.ini", text), "full", &err), MPF_OK);
 	/* the solver refuses a window that does not fit in the run twice after settling */
-	snprintf(text, sizeof text, TABLE1 "fluid_disk = 0 0 0.05\nt_end = 2.5\nsettle_until = 1\nend_watch = stress\n"
-		 "end_window = 1\n\n[verify]\nmethod = film\navg_window = 1\n");
+	snprintf(text, sizeof text,
+		 TABLE1 "fluid_disk = 0 0 0.05\nt_end = 2.5\nsettle_until = 1\nend_watch = stress\n"
+			"end_window = 1\n\n[verify]\nmethod = film\navg_window = 1\n");
 	err = (struct mpf_error){ 0 };
 	assert_int_not_equal(vv_case_load(&vc, tmp_write("endw.ini", text), "full", &err), MPF_OK);
 	assert_non_null(strstr(err.msg, "end_window"));
@@ -323,18 +328,20 @@ static void write_menisci_snap(const char *dir, int k, double t, double h1, doub
 	assert_non_null(f);
 	double pts[400][2];
 	int n = 0;
-	for (int i = 0; i <= 10; i++) {  /* inner gap 0.035 .. 0.155, points 0.07 .. 0.13 */
+	for (int i = 0; i <= 10; i++) { /* inner gap 0.035 .. 0.155, points 0.07 .. 0.13 */
 		double x = 0.07 + 0.006 * i, dx = x - 0.1;
 		pts[n][0] = x;
 		pts[n++][1] = h1 + 0.06 - sqrt(0.06 * 0.06 - dx * dx);
 	}
-	for (int i = 0; i <= 40; i++) {  /* outer gap 0.195 .. 0.795, points 0.3 .. 0.7 */
+	for (int i = 0; i <= 40; i++) { /* outer gap 0.195 .. 0.795, points 0.3 .. 0.7 */
 		double x = 0.3 + 0.01 * i, dx = x - 0.5;
 		pts[n][0] = x;
 		pts[n++][1] = h2 + 0.3 - sqrt(0.3 * 0.3 - dx * dx);
 	}
-	fprintf(f, "# vtk DataFile Version 3.0\nmpf snapshot t=%.6f step=%d case=rise\nASCII\nDATASET POLYDATA\n"
-		"POINTS %d double\n", t, k, n);
+	fprintf(f,
+		"# vtk DataFile Version 3.0\nmpf snapshot t=%.6f step=%d case=rise\nASCII\nDATASET POLYDATA\n"
+		"POINTS %d double\n",
+		t, k, n);
 	for (int i = 0; i < n; i++)
 		fprintf(f, "%.12g %.12g 0\n", pts[i][0], pts[i][1]);
 	fprintf(f, "POINT_DATA %d\nSCALARS type int 1\nLOOKUP_TABLE default\n", n);
@@ -349,9 +356,10 @@ static void write_menisci_snap(const char *dir, int k, double t, double h1, doub
 static void test_menisci_rate(void **state)
 {
 	(void)state;
-	const char *path = tmp_write("rise.ini", TABLE1 "fluid_rect = 0 0 0.8 0.6\ngravity = 0 -1\nt_end = 6\n\n"
-				     "[verify]\nmethod = menisci\nrealisations = 1\ninner_gap = 0.035 0.155\n"
-				     "outer_gap = 0.195 0.795\nwall_margin = 0.032\navg_window = 1.0\n");
+	const char *path = tmp_write("rise.ini",
+				     TABLE1 "fluid_rect = 0 0 0.8 0.6\ngravity = 0 -1\nt_end = 6\n\n"
+					    "[verify]\nmethod = menisci\nrealisations = 1\ninner_gap = 0.035 0.155\n"
+					    "outer_gap = 0.195 0.795\nwall_margin = 0.032\navg_window = 1.0\n");
 	struct vv_case vc;
 	struct mpf_error err = { 0 };
 	assert_int_equal(vv_case_load(&vc, path, "full", &err), MPF_OK);
@@ -375,7 +383,8 @@ static void test_menisci_rate(void **state)
 	const struct vv_item *rate = vv_get(&b, "h_rate_second_half"), *h = vv_get(&b, "h1_minus_h2");
 	assert_non_null(rate);
 	assert_non_null(h);
-	print_message("  synthetic rise: sigma %.6f (Eq. 14: %.6f), h1 - h2 %.6f, rate %.6f\n", b.sigma, sigma, h->v, rate->v);
+	print_message("  synthetic rise: sigma %.6f (Eq. 14: %.6f), h1 - h2 %.6f, rate %.6f\n", b.sigma, sigma, h->v,
+		      rate->v);
 	assert_true(fabs(rate->v - 0.02) < 1e-6);
 	assert_true(fabs(h->v - dh) < 1e-6);
 	assert_true(fabs(b.sigma - sigma) < 1e-3 * sigma);
@@ -419,8 +428,9 @@ static void test_menisci_rate(void **state)
 static void test_film_states(void **state)
 {
 	(void)state;
-	const char *path = tmp_write("film.ini", TABLE1 "fluid_rect = 0 0 0.4 0.3\nperiodic_x = 0 0.4\nt_end = 2.5\n\n"
-				     "[verify]\nmethod = film\nrealisations = 2\navg_window = 1.0\n");
+	const char *path = tmp_write("film.ini",
+				     TABLE1 "fluid_rect = 0 0 0.4 0.3\nperiodic_x = 0 0.4\nt_end = 2.5\n\n"
+					    "[verify]\nmethod = film\nrealisations = 2\navg_window = 1.0\n");
 	struct vv_case vc;
 	struct mpf_error err = { 0 };
 	assert_int_equal(vv_case_load(&vc, path, "full", &err), MPF_OK);
@@ -436,7 +446,7 @@ static void test_film_states(void **state)
 		char name[64], *text = malloc(1 << 16);
 		assert_non_null(text);
 		size_t at = (size_t)snprintf(text, 1 << 16, "t,pixx,piyy,es,ep,n_surf\n");
-		for (int q = 0; q <= 250; q++)  /* pixx carries the stress, es + ep the energy */
+		for (int q = 0; q <= 250; q++) /* pixx carries the stress, es + ep the energy */
 			at += (size_t)snprintf(text + at, (1 << 16) - at, "%g,%.12g,0,%.12g,%.12g,%d\n", 0.01 * q,
 					       -stress[k] * 2 * Lx, 0.75 * energy * 2 * Lx, 0.25 * energy * 2 * Lx,
 					       90 + 2 * k);
@@ -509,15 +519,19 @@ static void test_methods_collect(void **state)
 	mk("mstudy/methods/bulk_a");
 	mk("mstudy/methods/bulk_b");
 	mk("mstudy/methods/bulk_csf");
-	tmp_write("mstudy/methods/calibration/row.csv",
-		  "calibration,film,manybody,full_implicit,0.01,0.001,0.032,nan,0.01,1,film_stress,ok,none,nan,0.0752,0.0021,65.1,3600000,0.74,0.05,0.001,1e-13,0.01,nan,0.001,0.0001,0.002,0.0002,methods/calibration/manybody_s1\n"
-		  "calibration,film,manybody,full_implicit,0.01,0.001,0.032,nan,0.01,2,film_stress,ok,none,nan,0.0851,0.0019,64.2,3600000,0.73,0.05,0.001,1e-13,0.01,nan,0.001,0.0001,0.002,0.0002,methods/calibration/manybody_s2\n");
-	tmp_write("mstudy/methods/bulk_a/row.csv",
-		  "bulk,drop_rest,manybody,full_implicit,0.01,0.001,0.032,0.2,0.01,1,laplace,ok,none,nan,0.101,0.002,50,3700000,0.7,0.05,0.001,1e-13,0.01,0.99,0.5,0.01,0.9,0.02,methods/bulk_a\n");
-	tmp_write("mstudy/methods/bulk_b/row.csv",
-		  "bulk,drop_rest,manybody,full_implicit,0.01,0.001,0.032,0.2,0.01,2,laplace,ok,none,nan,0.109,0.002,51,3700000,0.7,0.05,0.001,1e-13,0.01,0.99,0.54,0.01,0.95,0.02,methods/bulk_b\n");
-	tmp_write("mstudy/methods/bulk_csf/row.csv",
-		  "bulk,drop_rest,csf,symplectic,0.01,0.001,0.032,0.1,0.14,1,laplace,ok,none,nan,0.071,0.004,9,900000,0.7,0.05,0.001,1e-13,0.01,0.99,0.7,0.04,0.8,0.03,methods/bulk_csf\n");
+	tmp_write(
+		"mstudy/methods/calibration/row.csv",
+		"calibration,film,manybody,full_implicit,0.01,0.001,0.032,nan,0.01,1,film_stress,ok,none,nan,0.0752,0.0021,65.1,3600000,0.74,0.05,0.001,1e-13,0.01,nan,0.001,0.0001,0.002,0.0002,methods/calibration/manybody_s1\n"
+		"calibration,film,manybody,full_implicit,0.01,0.001,0.032,nan,0.01,2,film_stress,ok,none,nan,0.0851,0.0019,64.2,3600000,0.73,0.05,0.001,1e-13,0.01,nan,0.001,0.0001,0.002,0.0002,methods/calibration/manybody_s2\n");
+	tmp_write(
+		"mstudy/methods/bulk_a/row.csv",
+		"bulk,drop_rest,manybody,full_implicit,0.01,0.001,0.032,0.2,0.01,1,laplace,ok,none,nan,0.101,0.002,50,3700000,0.7,0.05,0.001,1e-13,0.01,0.99,0.5,0.01,0.9,0.02,methods/bulk_a\n");
+	tmp_write(
+		"mstudy/methods/bulk_b/row.csv",
+		"bulk,drop_rest,manybody,full_implicit,0.01,0.001,0.032,0.2,0.01,2,laplace,ok,none,nan,0.109,0.002,51,3700000,0.7,0.05,0.001,1e-13,0.01,0.99,0.54,0.01,0.95,0.02,methods/bulk_b\n");
+	tmp_write(
+		"mstudy/methods/bulk_csf/row.csv",
+		"bulk,drop_rest,csf,symplectic,0.01,0.001,0.032,0.1,0.14,1,laplace,ok,none,nan,0.071,0.004,9,900000,0.7,0.05,0.001,1e-13,0.01,0.99,0.7,0.04,0.8,0.03,methods/bulk_csf\n");
 	tmp_write("mstudy/methods/calibration/manybody_s1/case.txt", TABLE1 "fluid_disk = 0 0 0.05\nt_end = 1\n");
 	tmp_write("mstudy/methods/bulk_csf/case.txt",
 		  TABLE1 "fluid_disk = 0 0 0.05\nt_end = 1\nsurface_model = csf\ncsf_sigma = 0.14\n");
@@ -526,15 +540,17 @@ static void test_methods_collect(void **state)
 	size_t n = 0;
 	struct mpf_error err = { 0 };
 	assert_int_equal(vv_methods_collect(out, 2, &n, &err), MPF_OK);
-	assert_int_equal(n, 7);   /* five rows, the calibration film of seed 1 and bulk_a again as resolution */
+	assert_int_equal(n, 7); /* five rows, the calibration film of seed 1 and bulk_a again as resolution */
 	char path[400];
 	snprintf(path, sizeof path, "%s/methods.csv", out);
 	struct data_text t;
 	assert_int_equal(data_text_read(path, &t, &err), MPF_OK);
 	int cd = data_text_col(&t, "dir"), ce = data_text_col(&t, "experiment"), cr = data_text_col(&t, "sigma_ref"),
-	    cre = data_text_col(&t, "sigma_ref_err"), cs = data_text_col(&t, "sigma_err"), cl = data_text_col(&t, "real_sd_rel"),
-	    cts = data_text_col(&t, "theory_stress"), cet = data_text_col(&t, "err_theory"), cef = data_text_col(&t, "err_ref");
-	assert_true(cd >= 0 && ce >= 0 && cr >= 0 && cre >= 0 && cs >= 0 && cl >= 0 && cts >= 0 && cet >= 0 && cef >= 0);
+	    cre = data_text_col(&t, "sigma_ref_err"), cs = data_text_col(&t, "sigma_err"),
+	    cl = data_text_col(&t, "real_sd_rel"), cts = data_text_col(&t, "theory_stress"),
+	    cet = data_text_col(&t, "err_theory"), cef = data_text_col(&t, "err_ref");
+	assert_true(cd >= 0 && ce >= 0 && cr >= 0 && cre >= 0 && cs >= 0 && cl >= 0 && cts >= 0 && cet >= 0 &&
+		    cef >= 0);
 	int seen = 0, res = 0;
 	for (size_t i = 0; i < t.n; i++) {
 		const char *d = data_text_get(&t, i, cd);
@@ -547,12 +563,12 @@ static void test_methods_collect(void **state)
 			assert_true(fabs(data_text_num(&t, i, cr) - 0.08015) < 1e-9);
 			assert_true(fabs(data_text_num(&t, i, cre) - 0.00515761) < 1e-8);
 			assert_true(fabs(data_text_num(&t, i, cef) - fabs(0.101 / 0.08015 - 1)) < 1e-5);
-			assert_true(isnan(data_text_num(&t, i, cts)));   /* no case.txt in its folder */
+			assert_true(isnan(data_text_num(&t, i, cts))); /* no case.txt in its folder */
 			seen |= 1;
 		}
 		if (!strcmp(d, "methods/calibration/manybody_s1")) {
 			double ts = data_text_num(&t, i, cts);
-			assert_true(ts > 0.05 && ts < 0.12);   /* the face's stress, 0.0757 in docs/theory.md */
+			assert_true(ts > 0.05 && ts < 0.12); /* the face's stress, 0.0757 in docs/theory.md */
 			assert_true(fabs(data_text_num(&t, i, cet) - fabs(0.0752 / ts - 1)) < 1e-4);
 			seen |= 2;
 		}
@@ -613,9 +629,12 @@ static void test_paper_match(void **state)
 	(void)state;
 	struct mpf_error err = { 0 };
 	struct vv_table *paper = calloc(1, sizeof *paper);
-	assert_int_equal(vv_table_load(paper, tmp_write("paper.ini", "[droplet_oscillation]\nsigma = 0.044\n"
-							 "[capillary_rise]\nsigma = 0.041\nh1_minus_h2 = 0.54\n"
-							 "[band]\nmatch_rel = 0.10\n"), &err), MPF_OK);
+	assert_int_equal(vv_table_load(paper,
+				       tmp_write("paper.ini", "[droplet_oscillation]\nsigma = 0.044\n"
+							      "[capillary_rise]\nsigma = 0.041\nh1_minus_h2 = 0.54\n"
+							      "[band]\nmatch_rel = 0.10\n"),
+				       &err),
+			 MPF_OK);
 	struct vv_bench b[3];
 	memset(b, 0, sizeof b);
 	strcpy(b[0].name, "droplet_oscillation");
@@ -642,14 +661,14 @@ static void test_paper_match(void **state)
 	assert_true(fabs(json_object_get_double(v) - vv_eq12_period(0.044, 1.0, 0.3)) < 1e-8);
 	assert_true(json_object_object_get_ex(x, "off", &v));
 	assert_true(fabs(json_object_get_double(v) - (1.9 / vv_eq12_period(0.044, 1.0, 0.3) - 1)) < 1e-8);
-	assert_true(json_object_object_get_ex(x, "matches", &v) && json_object_get_boolean(v));   /* -5.4 % */
+	assert_true(json_object_object_get_ex(x, "matches", &v) && json_object_get_boolean(v)); /* -5.4 % */
 	assert_true(json_object_object_get_ex(o[0], "sigma_over_paper", &v));
 	assert_true(fabs(json_object_get_double(v) - 0.1 / 0.044) < 1e-8);
 	assert_true(json_object_object_get_ex(o[1], "paper_match", &m));
 	assert_true(json_object_object_get_ex(m, "h1_minus_h2", &x) && json_object_object_get_ex(x, "matches", &v));
-	assert_false(json_object_get_boolean(v));   /* +11 % */
+	assert_false(json_object_get_boolean(v)); /* +11 % */
 	assert_true(json_object_object_get_ex(m, "sigma_half_gaps", &x) && json_object_object_get_ex(x, "matches", &v));
-	assert_true(json_object_get_boolean(v));    /* +1.2 % */
+	assert_true(json_object_get_boolean(v)); /* +1.2 % */
 	assert_false(json_object_object_get_ex(o[2], "paper_match", &m));
 	assert_false(json_object_object_get_ex(o[2], "sigma_over_paper", &m));
 	/* without match_rel the comparison stands and the verdict is null */
@@ -675,8 +694,11 @@ static void test_load_text(void **state)
 	(void)state;
 	static struct vv_case a, b;
 	static struct vv_table ta, tb;
-	const char *files[] = { "verify/capillary_pressure.ini", "verify/capillary_rise.ini",
-				"verify/droplet_oscillation.ini", "verify/film.ini", "reference/gate.ini",
+	const char *files[] = { "verify/capillary_pressure.ini",
+				"verify/capillary_rise.ini",
+				"verify/droplet_oscillation.ini",
+				"verify/film.ini",
+				"reference/gate.ini",
 				"reference/paper.ini" };
 	struct mpf_error err = { 0 };
 	for (size_t f = 0; f < sizeof files / sizeof files[0]; f++) {
@@ -688,7 +710,8 @@ static void test_load_text(void **state)
 		if (f < 4) {
 			for (int ci = 0; ci < 2; ci++) {
 				const char *subset = ci ? "ci" : "full";
-				if (vv_case_load(&a, path, subset, &err) || vv_case_load_text(&b, text, path, subset, &err))
+				if (vv_case_load(&a, path, subset, &err) ||
+				    vv_case_load_text(&b, text, path, subset, &err))
 					fail_msg("%s", err.msg);
 				assert_memory_equal(&a, &b, sizeof a);
 			}
@@ -700,12 +723,14 @@ static void test_load_text(void **state)
 		}
 		free(text);
 	}
-	assert_int_not_equal(vv_case_load_text(&b, case_text("method = film\navg_window = 1\nbogus = 1\n"), "a/b.ini",
-					       "full", &err), MPF_OK);
+	assert_int_not_equal(
+		vv_case_load_text(&b, case_text("method = film\navg_window = 1\nbogus = 1\n"), "a/b.ini", "full", &err),
+		MPF_OK);
 	assert_non_null(strstr(err.msg, "[verify] key 'bogus': unknown key"));
 	assert_int_equal(strncmp(err.msg, "a/b.ini:", 8), 0);
 	err = (struct mpf_error){ 0 };
-	assert_int_not_equal(vv_table_load_text(&tb, "[regression]\nk_sd = 4\nslack = 2\n", "a/gate.ini", &err), MPF_OK);
+	assert_int_not_equal(vv_table_load_text(&tb, "[regression]\nk_sd = 4\nslack = 2\n", "a/gate.ini", &err),
+			     MPF_OK);
 	assert_string_equal(err.msg, "a/gate.ini:3: unknown key 'slack' in section [regression]");
 	/* the same text under another name is a table of any keys */
 	assert_int_equal(vv_table_load_text(&tb, "[regression]\nk_sd = 4\nslack = 2\n", "a/paper.ini", &err), MPF_OK);
@@ -722,22 +747,26 @@ static void test_gate(void **state)
 	(void)state;
 	struct mpf_error err = { 0 };
 	struct vv_table *gate = calloc(1, sizeof *gate), *paper = calloc(1, sizeof *paper);
-	assert_int_equal(vv_table_load(paper, tmp_write("paper.ini", "[band]\nsigma_min = 0.033\nsigma_max = 0.048\n"
-							 "max_over_min = 1.25\n"), &err), MPF_OK);
+	assert_int_equal(vv_table_load(paper,
+				       tmp_write("paper.ini", "[band]\nsigma_min = 0.033\nsigma_max = 0.048\n"
+							      "max_over_min = 1.25\n"),
+				       &err),
+			 MPF_OK);
 	/* a: se 0.0002 with infinite dof, tol = 3 sqrt(2) 0.0002 = 0.000849 when the new se
 	   is the same; b reported */
-	const char *g = tmp_write("gate.ini", "[regression]\nenforced = ci\nalpha = 0.0027\nmax_rel = 0.05\nk_sd = 4\n"
-				   "rel_floor = 0.01\n[reproduction]\nbenchmarks = a b\n[expected.ci]\n"
-				   "a.sigma = 0.040 0.0002 inf gate\nb.sigma = 0.045 0.003 2 report\na.k1 = pass\n");
+	const char *g = tmp_write("gate.ini",
+				  "[regression]\nenforced = ci\nalpha = 0.0027\nmax_rel = 0.05\nk_sd = 4\n"
+				  "rel_floor = 0.01\n[reproduction]\nbenchmarks = a b\n[expected.ci]\n"
+				  "a.sigma = 0.040 0.0002 inf gate\nb.sigma = 0.045 0.003 2 report\na.k1 = pass\n");
 	assert_int_equal(vv_table_load(gate, g, &err), MPF_OK);
 	struct vv_bench b[2];
 	memset(b, 0, sizeof b);
 	strcpy(b[0].name, "a");
 	strcpy(b[1].name, "b");
-	b[0].sigma = 0.0408;   /* 0.0008 < 0.000849 */
+	b[0].sigma = 0.0408; /* 0.0008 < 0.000849 */
 	b[0].redraw_se = 0.0002;
 	b[0].redraw_dof = INFINITY;
-	b[1].sigma = 0.010;    /* beyond k(4) sqrt(2) 0.003 = 0.028, but a reported line */
+	b[1].sigma = 0.010; /* beyond k(4) sqrt(2) 0.003 = 0.028, but a reported line */
 	b[1].redraw_se = 0.003;
 	b[1].redraw_dof = 2;
 	struct vv_checks ck = { 0 };
@@ -768,9 +797,13 @@ static void test_gate(void **state)
 	/* a pooled check is held to its recorded value only when every recorded benchmark was
 	   judged: with b judged alone, all.pool = 5 (recorded 1 +- 0.5) does not count */
 	struct vv_table *gp = calloc(1, sizeof *gp);
-	assert_int_equal(vv_table_load(gp, tmp_write("gatep.ini", "[regression]\nalpha = 0.0027\nk_sd = 4\n[reproduction]\n"
+	assert_int_equal(
+		vv_table_load(gp,
+			      tmp_write("gatep.ini", "[regression]\nalpha = 0.0027\nk_sd = 4\n[reproduction]\n"
 						     "benchmarks = a b\n[expected.ci]\na.sigma = 0.040 0.002 2 gate\n"
-						     "b.sigma = 0.045 0.001 2 gate\nall.pool = 1 0.5\n"), &err), MPF_OK);
+						     "b.sigma = 0.045 0.001 2 gate\nall.pool = 1 0.5\n"),
+			      &err),
+		MPF_OK);
 	struct vv_checks cp = { 0 };
 	vv_check_add(&cp, "all.pool", 5.0, 0, 10.0, 1, "pooled");
 	assert_int_equal(vv_gate_apply(gp, paper, "ci", b + 1, 1, &cp, &r, &err), MPF_OK);
@@ -781,8 +814,11 @@ static void test_gate(void **state)
 	free(cp.c);
 	cp = (struct vv_checks){ 0 };
 	/* a line in the old form "value tolerance" is not taken: record it afresh */
-	assert_int_equal(vv_table_load(gp, tmp_write("gateo.ini", "[regression]\nalpha = 0.0027\n[reproduction]\n"
-						     "benchmarks = a\n[expected.ci]\na.sigma = 0.040 0.002\n"), &err), MPF_OK);
+	assert_int_equal(vv_table_load(gp,
+				       tmp_write("gateo.ini", "[regression]\nalpha = 0.0027\n[reproduction]\n"
+							      "benchmarks = a\n[expected.ci]\na.sigma = 0.040 0.002\n"),
+				       &err),
+			 MPF_OK);
 	assert_int_equal(vv_gate_apply(gp, paper, "ci", b, 1, &cp, &r, &err), MPF_OK);
 	assert_false(r.regression_pass);
 	assert_non_null(strstr(r.failures[0], "record it afresh"));
@@ -797,7 +833,7 @@ static void test_gate(void **state)
 	assert_non_null(strstr(r.failures[0], "a.k1"));
 	assert_string_equal(r.failures[1], "b.k2: not recorded");
 	assert_true(r.reproduction_pass);
-	b[0].sigma = 0.034;  /* in the band, but 0.045 / 0.034 = 1.32 > 1.25 */
+	b[0].sigma = 0.034; /* in the band, but 0.045 / 0.034 = 1.32 > 1.25 */
 	assert_int_equal(vv_gate_apply(gate, paper, "ci", b, 2, &ck, &r, &err), MPF_OK);
 	assert_false(r.reproduction_pass);
 	assert_string_equal(r.verdict, "NOT REPRODUCED");
@@ -805,11 +841,15 @@ static void test_gate(void **state)
 
 	/* consistency: enforced where the subset measures it (full here), max/min of the
 	   listed sigmas; the energy route's two-sample test in both subsets */
-	assert_int_equal(vv_table_load(gate, tmp_write("gate.ini", "[regression]\nk_sd = 4\nrel_floor = 0.01\n"
-						       "alpha = 0.0027\nmax_rel = 0.05\n[consistency]\nenforced = yes\n"
-						       "subsets = full\nbenchmarks = a b\nmax_over_min = 1.25\n"
-						       "[consistency_energy]\nenforced = yes\nsubsets = full ci\n"
-						       "benchmarks = a b\n[reproduction]\nbenchmarks = a b\n"), &err), MPF_OK);
+	assert_int_equal(
+		vv_table_load(gate,
+			      tmp_write("gate.ini", "[regression]\nk_sd = 4\nrel_floor = 0.01\n"
+						    "alpha = 0.0027\nmax_rel = 0.05\n[consistency]\nenforced = yes\n"
+						    "subsets = full\nbenchmarks = a b\nmax_over_min = 1.25\n"
+						    "[consistency_energy]\nenforced = yes\nsubsets = full ci\n"
+						    "benchmarks = a b\n[reproduction]\nbenchmarks = a b\n"),
+			      &err),
+		MPF_OK);
 	b[0].sigma = 0.040;
 	b[1].sigma = 0.049;
 	assert_int_equal(vv_gate_apply(gate, paper, "full", b, 2, &ck, &r, &err), MPF_OK);
@@ -855,11 +895,20 @@ static void test_gate(void **state)
 	   the subset: not measured, and passing */
 	struct vv_table *gt = calloc(1, sizeof *gt);
 	assert_non_null(gt);
-	assert_int_equal(vv_table_load(gt, tmp_write("gatet.ini", "[regression]\nalpha = 0.0027\n[theory]\n"
-						       "enforced = yes\nsubsets = full ci\nbenchmarks = a\nstarts = 6\n"
-						       "[reproduction]\nbenchmarks = a b\n"), &err), MPF_OK);
-	struct vv_theory th = { .computed = 1, .starts = 6, .energy = 0.0653, .energy_se = 0.0001, .energy_nu = 5,
-				.stress = 0.08, .stress_se = 0.004 };
+	assert_int_equal(
+		vv_table_load(gt,
+			      tmp_write("gatet.ini", "[regression]\nalpha = 0.0027\n[theory]\n"
+						     "enforced = yes\nsubsets = full ci\nbenchmarks = a\nstarts = 6\n"
+						     "[reproduction]\nbenchmarks = a b\n"),
+			      &err),
+		MPF_OK);
+	struct vv_theory th = { .computed = 1,
+				.starts = 6,
+				.energy = 0.0653,
+				.energy_se = 0.0001,
+				.energy_nu = 5,
+				.stress = 0.08,
+				.stress_se = 0.004 };
 	vv_gate_theory(gt, "ci", b, 2, &th, &r);
 	assert_true(r.theory_measured && r.theory_enforced && r.theory_pass);
 	assert_int_equal(r.ntheory, 1);
@@ -880,9 +929,13 @@ static void test_gate(void **state)
 	/* a benchmark left out of this judge is not held (make verify-film judges the film
 	   alone); when none is judged the test is not measured */
 	th.computed = 1;
-	assert_int_equal(vv_table_load(gt, tmp_write("gatet.ini", "[regression]\nalpha = 0.0027\n[theory]\n"
-						       "enforced = yes\nsubsets = full\nbenchmarks = c\nstarts = 6\n"
-						       "[reproduction]\nbenchmarks = a b\n"), &err), MPF_OK);
+	assert_int_equal(
+		vv_table_load(gt,
+			      tmp_write("gatet.ini", "[regression]\nalpha = 0.0027\n[theory]\n"
+						     "enforced = yes\nsubsets = full\nbenchmarks = c\nstarts = 6\n"
+						     "[reproduction]\nbenchmarks = a b\n"),
+			      &err),
+		MPF_OK);
 	vv_gate_theory(gt, "full", b, 2, &th, &r);
 	assert_true(r.theory_pass && !r.theory_measured);
 	assert_non_null(strstr(r.theory_note, "c: not judged"));
@@ -915,8 +968,10 @@ static void test_gate(void **state)
 	assert_non_null(strstr(text, "a.sigma_energy = 0.065 0.0002 inf gate  #"));
 	/* what it records, the gate reads back: the same values pass */
 	char whole0[2048];
-	snprintf(whole0, sizeof whole0, "[regression]\nalpha = 0.0027\nmax_rel = 0.05\nk_sd = 4\n[reproduction]\n"
-		 "benchmarks = a b\n%s", text);
+	snprintf(whole0, sizeof whole0,
+		 "[regression]\nalpha = 0.0027\nmax_rel = 0.05\nk_sd = 4\n[reproduction]\n"
+		 "benchmarks = a b\n%s",
+		 text);
 	free(text);
 	struct vv_table *gr = calloc(1, sizeof *gr);
 	assert_int_equal(vv_table_load(gr, tmp_write("gater.ini", whole0), &err), MPF_OK);
@@ -942,7 +997,8 @@ static void test_gate(void **state)
 	assert_non_null(strstr(text, "a.equilibrium = fail  # value 3, a count: held to failing\n"));
 	assert_non_null(strstr(text, "a.drift = 3 0.4\n"));
 	char whole[2048];
-	snprintf(whole, sizeof whole, "[regression]\nalpha = 0.0027\nk_sd = 4\n[reproduction]\nbenchmarks = a\n%s", text);
+	snprintf(whole, sizeof whole, "[regression]\nalpha = 0.0027\nk_sd = 4\n[reproduction]\nbenchmarks = a\n%s",
+		 text);
 	const char *rec = tmp_write("gatec.ini", whole);
 	free(text);
 	struct vv_table *gc = calloc(1, sizeof *gc);
@@ -950,16 +1006,16 @@ static void test_gate(void **state)
 	b[0].sigma = 0.040;
 	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
 	assert_true(r.regression_pass);
-	cc.c[0].value = 2;  /* 2 of 3 still drifting: still failing */
+	cc.c[0].value = 2; /* 2 of 3 still drifting: still failing */
 	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
 	assert_true(r.regression_pass);
-	cc.c[1].value = 2;  /* the value that is not a count is held to its tolerance */
+	cc.c[1].value = 2; /* the value that is not a count is held to its tolerance */
 	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
 	assert_false(r.regression_pass);
 	assert_non_null(strstr(r.failures[0], "a.drift = 2 outside"));
 	cc.c[1].value = 3;
 	cc.c[0].value = 0;
-	cc.c[0].pass = 1;   /* every realisation settled */
+	cc.c[0].pass = 1; /* every realisation settled */
 	assert_int_equal(vv_gate_apply(gc, paper, "ci", b, 1, &cc, &r, &err), MPF_OK);
 	assert_false(r.regression_pass);
 	assert_non_null(strstr(r.failures[0], "a.equilibrium = 0 passes its check (recorded failing)"));
@@ -986,7 +1042,8 @@ static void row_folder(const char *name, const char *status, const char *message
 	assert_int_equal(vv_mkdirs(path), 0);
 	snprintf(text, sizeof text,
 		 "{\"name\": \"x\", \"status\": \"%s\", \"message\": \"%s\", \"wall_s\": 2.5, \"t\": %g, "
-		 "\"particles\": 100, \"fluid\": 100, \"steps\": 300}\n", status, message, t_end);
+		 "\"particles\": 100, \"fluid\": 100, \"steps\": 300}\n",
+		 status, message, t_end);
 	snprintf(path, sizeof path, "%s/run.json", name);
 	tmp_write(path, text);
 	snprintf(text, sizeof text, TABLE1 "t_end = %g\nfluid_disk = 0 0 0.05\n", t_end);
@@ -1048,7 +1105,7 @@ static void test_row(void **state)
 	row_of("moving", "none", 0, 0.5, 0, out, sizeof out);
 	assert_true(strncmp(out, "ok,none,nan,", 12) == 0);
 	char *c = out;
-	for (int k = 0; k < 10; k++)  /* to the mom_drift cell */
+	for (int k = 0; k < 10; k++) /* to the mom_drift cell */
 		c = strchr(c, ',') + 1;
 	double drift, dev, area;
 	assert_int_equal(sscanf(c, "%lf,%lf,%lf", &drift, &dev, &area), 3);
@@ -1082,7 +1139,7 @@ static void test_coverage(void **state)
 	int dof;
 	double x[3] = { 1, 2, 3 }, e[3] = { 1, 1, 1 };
 	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof, NULL, NULL, NULL) - 2.0) < 1e-15 && dof == 2);
-	e[2] = sqrt(7.0);   /* mean e^2 = 3 */
+	e[2] = sqrt(7.0); /* mean e^2 = 3 */
 	double m, sd, rms;
 	assert_true(fabs(vv_coverage_chi2(x, e, 3, &dof, &m, &sd, &rms) - 2.0 / 3.0) < 1e-15);
 	assert_true(fabs(m - 2.0) < 1e-15 && fabs(sd - 1.0) < 1e-15 && fabs(rms - sqrt(3.0)) < 1e-15);

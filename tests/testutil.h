@@ -19,7 +19,7 @@
 
 /* Table 1 of the seed, as in reference/table1.ini (tests must not depend on the
    working directory, so the values are repeated here; test_case checks the file). */
-#define TABLE1 \
+#define TABLE1                                                                                    \
 	"dt = 0.001\nl0 = 0.01\nmass = 0.0001\nmu = 1.0e-10\nre = 0.015\nres = 0.032\na = 0.01\n" \
 	"table1_kappa = 100\ntable1_lambda = 10000\n"
 
@@ -91,10 +91,12 @@ static inline void sim_calibrate_pair(struct sim *s, double sigma)
 	sim_refresh_or_fail(s);
 }
 
-#define assert_close(a, b, tol) do { \
-	double a_ = (a), b_ = (b); \
-	if (!(fabs(a_ - b_) <= (tol))) \
-		fail_msg("%s = %.17g, %s = %.17g, |diff| %.3g > %.3g", #a, a_, #b, b_, fabs(a_ - b_), (double)(tol)); \
-} while (0)
+#define assert_close(a, b, tol)                                                                               \
+	do {                                                                                                  \
+		double a_ = (a), b_ = (b);                                                                    \
+		if (!(fabs(a_ - b_) <= (tol)))                                                                \
+			fail_msg("%s = %.17g, %s = %.17g, |diff| %.3g > %.3g", #a, a_, #b, b_, fabs(a_ - b_), \
+				 (double)(tol));                                                              \
+	} while (0)
 
 #endif

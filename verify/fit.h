@@ -18,12 +18,12 @@
 #include <stddef.h>
 
 enum {
-    FIT_SUCCESS = 0,
-    FIT_EINPUT = -1,  /* n too small, NULL pointer, non-finite or unsorted data */
-    FIT_ENOCONV = -2, /* the nonlinear solver did not converge */
-    FIT_EDEGEN = -3,  /* degenerate problem: collinear points, zero variance... */
-    FIT_ENOMEM = -4,  /* allocation failed */
-    FIT_ERANGE = -5   /* a result is not representable (overflow) */
+	FIT_SUCCESS = 0,
+	FIT_EINPUT = -1,  /* n too small, NULL pointer, non-finite or unsorted data */
+	FIT_ENOCONV = -2, /* the nonlinear solver did not converge */
+	FIT_EDEGEN = -3,  /* degenerate problem: collinear points, zero variance... */
+	FIT_ENOMEM = -4,  /* allocation failed */
+	FIT_ERANGE = -5   /* a result is not representable (overflow) */
 };
 
 /* Damped sinusoid y(t) = c + A exp(-gamma t) cos(omega t + phi) by nonlinear
@@ -38,14 +38,13 @@ enum {
  * dof = n - 5, iterations = accepted trust-region steps.
  * On any failure *out is unspecified (this holds for all fits below). */
 struct fit_damped {
-    double c, A, gamma, omega, phi;
-    double err_c, err_A, err_gamma, err_omega, err_phi;
-    double chi2;
-    int dof;
-    int iterations;
+	double c, A, gamma, omega, phi;
+	double err_c, err_A, err_gamma, err_omega, err_phi;
+	double chi2;
+	int dof;
+	int iterations;
 };
-int fit_damped_sinusoid(const double *t, const double *y, size_t n,
-                        struct fit_damped *out);
+int fit_damped_sinusoid(const double *t, const double *y, size_t n, struct fit_damped *out);
 
 /* Straight line y = slope*x + intercept.  w[i] = 1/sd_i^2 (>= 0, at least two
  * positive); errors then follow from the weights alone and chi2 is the
@@ -53,11 +52,10 @@ int fit_damped_sinusoid(const double *t, const double *y, size_t n,
  * squared residuals and the errors scaled by chi2/dof.  cov = cov(slope, intercept); dof counts points with
  * positive weight, minus 2. */
 struct fit_line {
-    double slope, intercept, err_slope, err_intercept, cov, chi2;
-    int dof;
+	double slope, intercept, err_slope, err_intercept, cov, chi2;
+	int dof;
 };
-int fit_line(const double *x, const double *y, const double *w, size_t n,
-             struct fit_line *out);
+int fit_line(const double *x, const double *y, const double *w, size_t n, struct fit_line *out);
 
 /* Circle (x - xc)^2 + (y - yc)^2 = r^2 through n >= 4 points: algebraic (Kasa)
  * fit as the start, refined by minimising the geometric distances
@@ -65,21 +63,20 @@ int fit_line(const double *x, const double *y, const double *w, size_t n,
  * arcs.  rms = sqrt(sum d_i^2 / n); errors from (J^T J)^-1 scaled by
  * chi2/(n - 3); iterations as above. */
 struct fit_circle {
-    double xc, yc, r, err_xc, err_yc, err_r, rms;
-    int n;
-    int iterations;
+	double xc, yc, r, err_xc, err_yc, err_r, rms;
+	int n;
+	int iterations;
 };
-int fit_circle(const double *x, const double *y, size_t n,
-               struct fit_circle *out);
+int fit_circle(const double *x, const double *y, size_t n, struct fit_circle *out);
 
 /* mean, sample standard deviation (n - 1) and standard error of the mean
  * corrected for autocorrelation by block averaging; block = number of samples
  * per block at the level that was chosen (1: no correlation detected or too
  * few samples to block).  n >= 2. */
 struct fit_stats {
-    double mean, sd, sem;
-    size_t n;
-    size_t block;
+	double mean, sd, sem;
+	size_t n;
+	size_t block;
 };
 int fit_stats(const double *y, size_t n, struct fit_stats *out);
 

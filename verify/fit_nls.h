@@ -22,23 +22,21 @@
 
 /* The scaled data, the params of f and df. */
 struct fit_nls_data {
-    const double *u, *v;
-    size_t n;
+	const double *u, *v;
+	size_t n;
 };
 
 struct fit_nls_model {
-    size_t p;   /* parameters, at most FIT_NLS_PMAX */
-    /* residuals f_i(q) and their Jacobian on the scaled data (gsl_multifit_nlinear_fdf) */
-    int (*f)(const gsl_vector *q, void *data, gsl_vector *f);
-    int (*df)(const gsl_vector *q, void *data, gsl_matrix *J);
-    /* scale the caller's n points (x_i, y_i) into u and v and put the start into q0; a
+	size_t p; /* parameters, at most FIT_NLS_PMAX */
+	/* residuals f_i(q) and their Jacobian on the scaled data (gsl_multifit_nlinear_fdf) */
+	int (*f)(const gsl_vector *q, void *data, gsl_vector *f);
+	int (*df)(const gsl_vector *q, void *data, gsl_matrix *J);
+	/* scale the caller's n points (x_i, y_i) into u and v and put the start into q0; a
        FIT_E* code */
-    int (*scale)(void *ctx, const double *x, const double *y, size_t n, double *u, double *v,
-                 double *q0);
-    /* map the solution back: q, cov = (J^T J)^-1 at q (unscaled by chi2), chi2 = |f|^2
+	int (*scale)(void *ctx, const double *x, const double *y, size_t n, double *u, double *v, double *q0);
+	/* map the solution back: q, cov = (J^T J)^-1 at q (unscaled by chi2), chi2 = |f|^2
        of the scaled problem, iterations accepted; a FIT_E* code */
-    int (*unscale)(void *ctx, size_t n, const gsl_vector *q, const gsl_matrix *cov, double chi2,
-                   int iterations);
+	int (*unscale)(void *ctx, size_t n, const gsl_vector *q, const gsl_matrix *cov, double chi2, int iterations);
 };
 
 /* Fit model m to the n points (x_i, y_i), ctx being the callbacks' (the results and

@@ -111,7 +111,8 @@ static void usage(FILE *f)
 		"       judged as judge does (the gate is not applied: nothing is recorded for another code).\n"
 		"       A folder of mpf's own (with its case.txt) is judged as it is, beside them.\n"
 		"Exit status: 0 ok, 1 the regression gate (coverage: the pooled ratio) failed, 2 usage\n"
-		"or input/output error.\n", VV_ERRBAR_FACTOR);
+		"or input/output error.\n",
+		VV_ERRBAR_FACTOR);
 }
 
 static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
@@ -120,15 +121,16 @@ static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs
 {
 	printf("vv judge: subset %s:", vc[0].subset);
 	for (int c = 0; c < nc; c++) {
-		printf(" %s (%d realisation%s, t_end %g", vc[c].name, vc[c].realisations, vc[c].realisations > 1 ? "s" : "",
-		       vc[c].t_end);
+		printf(" %s (%d realisation%s, t_end %g", vc[c].name, vc[c].realisations,
+		       vc[c].realisations > 1 ? "s" : "", vc[c].t_end);
 		for (int i = 0; i < vc[c].nradii; i++)
 			printf("%s%g", i ? " " : ", R ", vc[c].radii[i]);
 		printf(")%s", c + 1 < nc ? ";" : "\n");
 	}
 	for (int c = 0; c < nc; c++) {
 		printf("%-20s sigma %.4f +- %.4f (spread %.4f over %d; paper %.3f)  %s", b[c].name, b[c].sigma,
-		       b[c].sigma_err, b[c].sigma_spread, b[c].nk, vv_table_num(paper, b[c].name, "sigma"), b[c].summary);
+		       b[c].sigma_err, b[c].sigma_spread, b[c].nk, vv_table_num(paper, b[c].name, "sigma"),
+		       b[c].summary);
 		for (int e = 0, k = 0; e < paper->n; e++)
 			if (!strcmp(paper->sec[e], b[c].name) && strcmp(paper->key[e], "sigma"))
 				printf("%s%s %s", k++ ? ", " : "; paper: ", paper->key[e], paper->val[e]);
@@ -149,8 +151,8 @@ static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs
 	printf("checks: %d of %zu pass\n", pass, ck->n);
 	for (size_t i = 0; i < ck->n; i++)
 		if (!ck->c[i].pass)
-			printf("  FAIL %s = %.4g (%s %g): %s\n", ck->c[i].name, ck->c[i].value, ck->c[i].upper ? "<=" : ">=",
-			       ck->c[i].limit, ck->c[i].reason);
+			printf("  FAIL %s = %.4g (%s %g): %s\n", ck->c[i].name, ck->c[i].value,
+			       ck->c[i].upper ? "<=" : ">=", ck->c[i].limit, ck->c[i].reason);
 	if (peer) {
 		printf("gate: %s\n", g->verdict);
 		return;
@@ -176,10 +178,12 @@ static void print_summary(const struct vv_case *vc, int nc, struct vv_run (*runs
 	}
 	if (g->energy_measured)
 		printf("\ngate: energy route of %s and %s (%s) %s: %s", g->energy_names[0], g->energy_names[1],
-		       g->energy_enforced ? "enforced" : "not enforced", g->energy_pass ? "PASS" : "FAIL", g->energy_note);
+		       g->energy_enforced ? "enforced" : "not enforced", g->energy_pass ? "PASS" : "FAIL",
+		       g->energy_note);
 	if (g->theory_measured) {
 		printf("\ngate: energy routes against the theory reference (%s) %s: %s",
-		       g->theory_enforced ? "enforced" : "not enforced", g->theory_pass ? "PASS" : "FAIL", g->theory_note);
+		       g->theory_enforced ? "enforced" : "not enforced", g->theory_pass ? "PASS" : "FAIL",
+		       g->theory_note);
 		if (th->computed) {
 			printf("\n  theory: energy %.5f +- %.5f, stress %.4f +- %.4f (%d starts); sigma / stress:",
 			       th->energy, th->energy_se, th->stress, th->stress_se, th->starts);
@@ -279,7 +283,8 @@ static int coverage_main(int argc, char **argv)
 	}
 	free(buf);
 	int pass = pooled <= VV_ERRBAR_FACTOR && pooled >= 1.0 / VV_ERRBAR_FACTOR;
-	fprintf(stderr, "vv coverage: %d sets: the sets scatter %.2f times the errors they report (1 when right; limit: a factor %g either way): %s\n",
+	fprintf(stderr,
+		"vv coverage: %d sets: the sets scatter %.2f times the errors they report (1 when right; limit: a factor %g either way): %s\n",
 		ng, pooled, VV_ERRBAR_FACTOR, pass ? "PASS" : "FAIL");
 	return pass ? 0 : 1;
 }
@@ -347,7 +352,9 @@ int main(int argc, char **argv)
 		return vv_field_main(argc, argv);
 	int plan = !strcmp(argv[1], "plan"), peer = !strcmp(argv[1], "peer");
 	if (!plan && !peer && strcmp(argv[1], "judge")) {
-		fprintf(stderr, "vv: unknown command '%s' (plan, judge, peer, row, coverage, methods, study, calibrate, states, variant, adopt, settling, protocol, progress, cost or field)\n", argv[1]);
+		fprintf(stderr,
+			"vv: unknown command '%s' (plan, judge, peer, row, coverage, methods, study, calibrate, states, variant, adopt, settling, protocol, progress, cost or field)\n",
+			argv[1]);
 		return 2;
 	}
 	const char *files[MAX_CASES], *subset = "full", *root = "out/runs", *stamps = "build/stamps";
@@ -355,15 +362,22 @@ int main(int argc, char **argv)
 	const char *record = NULL, *first_s = NULL, *real_s = NULL, *costs = NULL;
 	int nc = 0;
 	for (int i = 2; i < argc; i++) {
-		const char **opt = !strcmp(argv[i], "--subset") ? &subset : !strcmp(argv[i], "--runs") ? &root
-			: !strcmp(argv[i], "--stamps") ? &stamps : !strcmp(argv[i], "--out") ? &out
-			: !strcmp(argv[i], "--paper") ? &paper_path : !strcmp(argv[i], "--gate") ? &gate_path
-			: !strcmp(argv[i], "--record") ? &record : !strcmp(argv[i], "--first-seed") ? &first_s
-			: !strcmp(argv[i], "--realisations") ? &real_s : !strcmp(argv[i], "--costs") ? &costs : NULL;
+		const char **opt = !strcmp(argv[i], "--subset")         ? &subset
+				   : !strcmp(argv[i], "--runs")         ? &root
+				   : !strcmp(argv[i], "--stamps")       ? &stamps
+				   : !strcmp(argv[i], "--out")          ? &out
+				   : !strcmp(argv[i], "--paper")        ? &paper_path
+				   : !strcmp(argv[i], "--gate")         ? &gate_path
+				   : !strcmp(argv[i], "--record")       ? &record
+				   : !strcmp(argv[i], "--first-seed")   ? &first_s
+				   : !strcmp(argv[i], "--realisations") ? &real_s
+				   : !strcmp(argv[i], "--costs")        ? &costs
+									: NULL;
 		if (opt && i + 1 < argc)
 			*opt = argv[++i];
 		else if (argv[i][0] == '-' || nc == MAX_CASES) {
-			fprintf(stderr, "vv: bad option '%s' or more than %d cases (see vv --help)\n", argv[i], MAX_CASES);
+			fprintf(stderr, "vv: bad option '%s' or more than %d cases (see vv --help)\n", argv[i],
+				MAX_CASES);
 			return 2;
 		} else
 			files[nc++] = argv[i];
@@ -384,7 +398,7 @@ int main(int argc, char **argv)
 	}
 	struct mpf_error err = { 0 };
 	struct vv_case *vc = calloc(MAX_CASES, sizeof *vc);
-	struct vv_run (*runs)[VV_MAX_RUNS] = calloc(MAX_CASES, sizeof *runs);
+	struct vv_run(*runs)[VV_MAX_RUNS] = calloc(MAX_CASES, sizeof *runs);
 	struct vv_bench *b = calloc(MAX_CASES, sizeof *b);
 	struct vv_checks ck = { 0 };
 	struct vv_table *paper = calloc(1, sizeof *paper), *gate = calloc(1, sizeof *gate);
@@ -476,10 +490,13 @@ int main(int argc, char **argv)
 		for (int c = 0; c < nc && !th.computed; c++)
 			if (vv_word_in(tl, vc[c].name)) {
 				struct mpf_error te = { 0 };
-				fprintf(stderr, "vv judge: the theory reference from %s (%g starts, a few seconds each) ...\n",
+				fprintf(stderr,
+					"vv judge: the theory reference from %s (%g starts, a few seconds each) ...\n",
 					vc[c].path, ns);
-				if (!(ns >= 2 && ns <= 64) || vv_theory_compute(&vc[c].c, vc[c].path, (int)ns, &th, &te))
-					fprintf(stderr, "vv: theory: %s\n", te.msg[0] ? te.msg : "gate.ini [theory] starts must be 2 to 64");
+				if (!(ns >= 2 && ns <= 64) ||
+				    vv_theory_compute(&vc[c].c, vc[c].path, (int)ns, &th, &te))
+					fprintf(stderr, "vv: theory: %s\n",
+						te.msg[0] ? te.msg : "gate.ini [theory] starts must be 2 to 64");
 			}
 	}
 	if (!peer)

@@ -20,11 +20,11 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define VV_MAX_RADII 16
-#define VV_MAX_REAL 12
+#define VV_MAX_RADII    16
+#define VV_MAX_REAL     12
 #define VV_MAX_VARIANTS 4
-#define VV_MAX_SETS 12
-#define VV_MAX_RUNS (VV_MAX_RADII * VV_MAX_REAL + VV_MAX_VARIANTS)
+#define VV_MAX_SETS     12
+#define VV_MAX_RUNS     (VV_MAX_RADII * VV_MAX_REAL + VV_MAX_VARIANTS)
 
 /* An extra run beside the realisations: a name and case overrides. */
 struct vv_variant {
@@ -35,44 +35,44 @@ struct vv_variant {
 
 /* A benchmark: the solver's case plus the harness's [verify] section. */
 struct vv_case {
-	char path[512], name[64];      /* case file, benchmark name (the file's stem) */
-	char subset[8];                /* "full" or "ci" */
-	char subsets[32];              /* the subsets this benchmark belongs to ("full ci") */
-	char method[32];               /* analysis, from the registry (vv_method_find) */
-	char data_name[64];            /* stem of the figure-data files in out/data */
-	char checks[256];              /* names of the checks that apply, blank separated */
-	char galilean[32];             /* extra variant whose sigma must equal realisation 1's */
-	char known[8][256];            /* "check text": why a check is known to fail */
+	char path[512], name[64]; /* case file, benchmark name (the file's stem) */
+	char subset[8];           /* "full" or "ci" */
+	char subsets[32];         /* the subsets this benchmark belongs to ("full ci") */
+	char method[32];          /* analysis, from the registry (vv_method_find) */
+	char data_name[64];       /* stem of the figure-data files in out/data */
+	char checks[256];         /* names of the checks that apply, blank separated */
+	char galilean[32];        /* extra variant whose sigma must equal realisation 1's */
+	char known[8][256];       /* "check text": why a check is known to fail */
 	int nknown;
 	int realisations;
-	int first_seed;                /* realisation k has seed first_seed + k - 1 (vv --first-seed; 1) */
-	double perturb;                /* round-off perturbation of the sites, units of l0 */
-	double radii[VV_MAX_RADII];    /* disk radii (fluid_disk = cx cy R); none: one run */
+	int first_seed;             /* realisation k has seed first_seed + k - 1 (vv --first-seed; 1) */
+	double perturb;             /* round-off perturbation of the sites, units of l0 */
+	double radii[VV_MAX_RADII]; /* disk radii (fluid_disk = cx cy R); none: one run */
 	int nradii;
-	double t_end;                  /* of the runs (default: the case's t_end) */
-	double snapshot_every;         /* of the runs (default: the case's snapshot_every) */
-	double fit_t0, fit_t1;         /* oscillation: fit window */
-	double avg_window;             /* static benchmarks: average over the last avg_window */
-	double inner_gap[2], outer_gap[2], wall_margin;  /* menisci */
+	double t_end;                                   /* of the runs (default: the case's t_end) */
+	double snapshot_every;                          /* of the runs (default: the case's snapshot_every) */
+	double fit_t0, fit_t1;                          /* oscillation: fit window */
+	double avg_window;                              /* static benchmarks: average over the last avg_window */
+	double inner_gap[2], outer_gap[2], wall_margin; /* menisci */
 	/* another code's runs (docs/foreign.md): the sigma it was given (NaN: none) and the
 	   density of the fluid around its drop (0: a free drop, as the suite's) */
 	double sigma_input, rho_outer;
 	struct vv_variant variant[VV_MAX_VARIANTS];
 	int nvariants;
-	struct case_params c;          /* the solver's reading of the same file */
+	struct case_params c; /* the solver's reading of the same file */
 };
 
 /* One solver run: its folder and command, and what its run.json says. */
 struct vv_run {
 	char variant[96], dir[640];
-	double radius;                 /* NAN when the case has no radii */
-	int seed, extra;               /* extra: 1 + index of the variant, 0 for a realisation */
-	int k;                         /* realisation 1..K (a variant: 1, the realisation it copies) */
-	char sets[VV_MAX_SETS + 5][160];  /* run_sets: up to 5, then the variant's */
+	double radius;                   /* NAN when the case has no radii */
+	int seed, extra;                 /* extra: 1 + index of the variant, 0 for a realisation */
+	int k;                           /* realisation 1..K (a variant: 1, the realisation it copies) */
+	char sets[VV_MAX_SETS + 5][160]; /* run_sets: up to 5, then the variant's */
 	int nsets;
-	int found, ok;                 /* run.json read; status ok and t reached t_end (or settled) */
-	int settled_end;               /* ended by the solver's equilibrium rule (end_watch) */
-	double t_settled;              /* then the start of its averaging window */
+	int found, ok;    /* run.json read; status ok and t reached t_end (or settled) */
+	int settled_end;  /* ended by the solver's equilibrium rule (end_watch) */
+	double t_settled; /* then the start of its averaging window */
 	double wall_s, t;
 	long particles, fluid, steps;
 	char message[256];
@@ -92,14 +92,13 @@ int vv_word_in(const char *list, const char *word);
 /* Whether the case's [verify] subsets name the subset it was loaded for. */
 int vv_case_in_subset(const struct vv_case *vc);
 /* The runs of a case, in a fixed order: radius-major, then realisation; extras last. */
-int vv_case_runs(const struct vv_case *vc, const char *root, struct vv_run *runs, int *nruns,
-		 struct mpf_error *err);
+int vv_case_runs(const struct vv_case *vc, const char *root, struct vv_run *runs, int *nruns, struct mpf_error *err);
 /* A makefile fragment with one target per run (stamps of the resolved parameters go
    to stampdir, rewritten only when they change) and one target per benchmark; the
    runs' costs go to the CSV costs (vv_plan_costs_write), which the fragment's progress
    lines read. */
-int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const char *stampdir,
-	    const char *costs, struct mpf_error *err);
+int vv_plan(FILE *f, struct vv_case *cases, int ncases, const char *root, const char *stampdir, const char *costs,
+	    struct mpf_error *err);
 
 /* --- the progress of make verify (vv_progress.c) --- */
 /* One planned run: case/variant, its run.json and its parameter stamp, and the
@@ -123,8 +122,7 @@ struct vv_progress {
 int vv_progress_start(const char *costs, const char *state, char *const *goals, int ngoals, long now, FILE *out,
 		      struct mpf_error *err);
 /* done: run's cost from the plan appended to the state, then its progress line. */
-int vv_progress_done(const char *costs, const char *state, const char *run, long now, FILE *out,
-		     struct mpf_error *err);
+int vv_progress_done(const char *costs, const char *state, const char *run, long now, FILE *out, struct mpf_error *err);
 int vv_progress_read(const char *state, struct vv_progress *p, struct mpf_error *err);
 /* "verify: K of N runs done, P% of the particle-steps, S s spent, about L s left (run)" */
 void vv_progress_line(const struct vv_progress *p, long now, const char *run, FILE *out);
@@ -160,7 +158,7 @@ int vv_drop_radius(const char *dir, double *R, struct mpf_error *err);
 /* Named values of a benchmark, kept in insertion order for results.json. */
 struct vv_item {
 	char key[40];
-	int kind;                      /* 0 number, 1 array, 2 string */
+	int kind; /* 0 number, 1 array, 2 string */
 	double v, *a;
 	size_t n;
 	char *s;
@@ -179,15 +177,14 @@ struct vv_bench {
 	int scatter_dof;
 	double sigma_k[VV_MAX_REAL];
 	int nk;
-	double *run_sigma;             /* per run (NAN where a run gives none) */
-	char summary[512];             /* the one-line summary after the name */
+	double *run_sigma; /* per run (NAN where a run gives none) */
+	char summary[512]; /* the one-line summary after the name */
 	struct vv_item *it;
 	size_t nit, cap;
 };
 int vv_put(struct vv_bench *b, const char *key, double v);
 int vv_put_array(struct vv_bench *b, const char *key, const double *a, size_t n);
-int vv_put_text(struct vv_bench *b, const char *key, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
+int vv_put_text(struct vv_bench *b, const char *key, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 const struct vv_item *vv_get(const struct vv_bench *b, const char *key);
 void vv_bench_free(struct vv_bench *b);
 /* sigma = mean of sigma_k, sigma_spread = their sd (0 for one) */
@@ -195,10 +192,10 @@ void vv_bench_realisations(struct vv_bench *b);
 
 struct vv_check {
 	char name[96];
-	int pass, upper;               /* upper: pass when value <= limit (else value >= limit) */
-	int count;                     /* value counts realisations, radii or runs: failing, it is
+	int pass, upper;         /* upper: pass when value <= limit (else value >= limit) */
+	int count;               /* value counts realisations, radii or runs: failing, it is
 					  recorded as "fail" and held to failing (vv_gate.c) */
-	double value, limit, sd;       /* sd over realisations (0 when deterministic) */
+	double value, limit, sd; /* sd over realisations (0 when deterministic) */
 	char reason[768];
 };
 struct vv_checks {
@@ -210,9 +207,8 @@ struct vv_checks {
    run): t_perturbed / t_translated, 0 when the copy never parts; it passes at most 1. */
 double vv_galilean_value(double t_translated, double t_perturbed);
 /* Add a check; pass is decided here from value, limit and upper (NaN fails). */
-struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double value, double sd,
-			      double limit, int upper, const char *fmt, ...)
-	__attribute__((format(printf, 7, 8)));
+struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double value, double sd, double limit, int upper,
+			      const char *fmt, ...) __attribute__((format(printf, 7, 8)));
 
 /* --- the error model and shared pieces of the methods (vv_stats.c) --- */
 /* The equilibrium rule of the static benchmarks, fixed before any sigma was
@@ -221,10 +217,10 @@ struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double val
    detectable in the noise) or at most VV_DRIFT_REL of the mean (negligible). For
    samples spread evenly over the window the drift's standard error is sqrt(12) times
    that of the mean, correlation included (the same block factor scales both). */
-#define VV_DRIFT_SE EQ_DRIFT_SE   /* solver/equilibrium.h: the one rule */
+#define VV_DRIFT_SE  EQ_DRIFT_SE /* solver/equilibrium.h: the one rule */
 #define VV_DRIFT_REL EQ_DRIFT_REL
 struct vv_mean {
-	double mean, se, sd, erms, chi2;  /* erms: rms of the within-run errors */
+	double mean, se, sd, erms, chi2; /* erms: rms of the within-run errors */
 	int n, dof;
 };
 /* x_k with within-run errors e_k (NaN: none): se = sqrt(max(sd^2, erms^2) / n);
@@ -258,19 +254,19 @@ struct vv_tavg {
 int vv_time_average(const double *t, const double *y, size_t n, double t0, double t1, struct vv_tavg *a);
 /* dir/series.csv with the columns named in cols (an error naming a missing one, or fewer
    than min_rows rows: 2 or 0); vv_series_cols: of a run, at least two rows */
-int vv_series_read(const char *dir, struct data_series *s, const char *const *names, const double **cols,
-		   int ncols, size_t min_rows, struct mpf_error *err);
+int vv_series_read(const char *dir, struct data_series *s, const char *const *names, const double **cols, int ncols,
+		   size_t min_rows, struct mpf_error *err);
 /* series.csv's columns by name; a name with a leading '?' is optional (NULL when the
    file has no such column: another code's runs lack the suite's own energies) */
-int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
-		   const double **cols, int ncols, struct mpf_error *err);
+int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names, const double **cols,
+		   int ncols, struct mpf_error *err);
 FILE *vv_data_open(const char *datadir, const char *name, const char *suffix, struct mpf_error *err);
 
 /* --- the benchmark methods (vv_bench.c), a registry like the solver's models --- */
 struct vv_method {
 	const char *name, *doc;
-	int (*judge)(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
-		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
+	int (*judge)(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b,
+		     struct vv_checks *ck, struct mpf_error *err);
 };
 const struct vv_method *vv_method_find(const char *name);
 /* One run's x radius y(t) fitted over [t0, t1] as the oscillation benchmark does:
@@ -285,12 +281,12 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
    pressure's line and the methods study's bulk lines */
 struct fit_line;
 int vv_fit_line_birge(const double *x, const double *y, const double *w, size_t n, struct fit_line *fl);
-int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
-		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
-int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
-		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
-int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
-		  struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err);
+int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b,
+		     struct vv_checks *ck, struct mpf_error *err);
+int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b,
+		     struct vv_checks *ck, struct mpf_error *err);
+int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b,
+		  struct vv_checks *ck, struct mpf_error *err);
 
 /* Pure pieces, unit-tested in tests/test_vv.c. */
 /* Eq. (12) generalised to mode n = 2 in 2D: sigma = rho R^3 (omega^2 + gamma^2) / 6,
@@ -299,8 +295,8 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
    of a given sigma (NaN unless sigma, rho and R are positive) */
 double vv_eq12_sigma(double omega0_sq, double rho, double R);
 double vv_eq12_period(double sigma, double rho, double R);
-void vv_sigma_oscillation(double rho, double R, double omega, double err_omega, double gamma,
-			  double err_gamma, double *sigma, double *err);
+void vv_sigma_oscillation(double rho, double R, double omega, double err_omega, double gamma, double err_gamma,
+			  double *sigma, double *err);
 /* Largest rise of e above its running minimum (0 for a non-increasing e). */
 double vv_max_rise(const double *e, size_t n);
 /* Largest |de/dt| by forward differences. */
@@ -334,7 +330,7 @@ int vv_check_case(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 
 /* --- the reference tables (vv_table.c) and the gate (vv_gate.c) --- */
 #define VV_MAX_ENTRIES 256
-struct vv_table {                  /* "[section] key = value" of a reference file */
+struct vv_table { /* "[section] key = value" of a reference file */
 	int n;
 	char sec[VV_MAX_ENTRIES][32], key[VV_MAX_ENTRIES][64], val[VV_MAX_ENTRIES][128];
 };
@@ -354,7 +350,7 @@ double vv_table_num(const struct vv_table *t, const char *sec, const char *key);
 struct vv_line {
 	char name[96];
 	int gate, pass;
-	double value, recorded, diff, tol;   /* tol = k(nu) sqrt(se_rec^2 + se_new^2) */
+	double value, recorded, diff, tol; /* tol = k(nu) sqrt(se_rec^2 + se_new^2) */
 	double se_rec, se_new, nu, k;
 };
 #define VV_MAX_LINES 32
@@ -399,7 +395,7 @@ struct vv_gate {
 	char reasons[16][256];
 	int nreason;
 	char verdict[32];
-	int regression_enforced, reproduction_enforced;   /* gate.ini's "enforced" keys */
+	int regression_enforced, reproduction_enforced; /* gate.ini's "enforced" keys */
 };
 /* sigma lies in paper.ini's reproduction band [sigma_min, sigma_max] (0 when not finite) */
 int vv_in_band(const struct vv_table *paper, double sigma);
@@ -423,7 +419,7 @@ struct vv_theory {
 	double energy, energy_sd, energy_se, energy_nu;
 	double stress, stress_sd, stress_se;
 	double frozen_energy, frozen_stress, continuum;
-	char source[160];              /* the case file it was computed from */
+	char source[160]; /* the case file it was computed from */
 	char formula[256];
 };
 /* from the case parameters c; source names the case file in t->source */
@@ -437,18 +433,18 @@ int vv_theory_compute(const struct case_params *c, const char *source, int start
 void vv_gate_theory(const struct vv_table *gate, const char *subset, const struct vv_bench *b, int nb,
 		    const struct vv_theory *t, struct vv_gate *g);
 /* Expected values as gate.ini lines, tolerances by gate.ini's [regression] rule. */
-int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, const struct vv_bench *b,
-		   int nb, const struct vv_checks *ck);
+int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, const struct vv_bench *b, int nb,
+		   const struct vv_checks *ck);
 
 /* --- one study row (vv_row.c): a run folder's verdict and measures, for out/study --- */
-#define VV_ROW_ENERGY_BOUND 1.0   /* energy created, in units of E_kin(0) + sigma L (vv_row.c) */
-#define VV_ROW_DMIN_BOUND 0.5     /* clustering: a pair closer than this, in l0 */
+#define VV_ROW_ENERGY_BOUND 1.0 /* energy created, in units of E_kin(0) + sigma L (vv_row.c) */
+#define VV_ROW_DMIN_BOUND   0.5 /* clustering: a pair closer than this, in l0 */
 struct vv_row_opts {
-	const char *measure;           /* film | laplace | period | none */
-	double window;                 /* film, laplace: average over the last window [s] */
-	double fit_t0, fit_t1;         /* period: fit window [s] */
-	double uref;                   /* momentum: reference speed [m/s] (0: no momentum columns) */
-	double esigma;                 /* energy: the sigma of the scene's reference energy (0: E(0)) */
+	const char *measure;   /* film | laplace | period | none */
+	double window;         /* film, laplace: average over the last window [s] */
+	double fit_t0, fit_t1; /* period: fit window [s] */
+	double uref;           /* momentum: reference speed [m/s] (0: no momentum columns) */
+	double esigma;         /* energy: the sigma of the scene's reference energy (0: E(0)) */
 };
 extern const char vv_row_header[];
 /* vv methods: OUT/methods/<run>/row.csv into OUT/methods.csv (verify/vv_methods.c), the
@@ -459,7 +455,7 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
 
 /* --- the reproduction study's rows and the adoption rule (vv_adopt.c) --- */
-#define VV_ADOPT_RISE 0.01   /* the budget: E_mech + dissipated rises by less than this of E_mech(0) */
+#define VV_ADOPT_RISE 0.01 /* the budget: E_mech + dissipated rises by less than this of E_mech(0) */
 extern const char vv_variant_header[];
 /* The study.csv row of the variant folder dir (dir/film, dir/drop) named name and run
    with settings, to out. */
@@ -511,8 +507,8 @@ int vv_coverage(const char *const *paths, int g, FILE *out, double *pooled, stru
 /* results.json (vv_results.c): the benchmarks, checks, gate, theory, runs and provenance;
    vv_paper_match adds sigma_over_paper and paper_match to a benchmark's object (our
    quantities against the paper's, within paper.ini's [band] match_rel). */
-int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS],
-		     const int *nruns, const struct vv_bench *b, const struct vv_checks *ck, const struct vv_gate *g,
+int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
+		     const struct vv_bench *b, const struct vv_checks *ck, const struct vv_gate *g,
 		     const struct vv_theory *th, const struct vv_table *paper, const struct vv_table *gate,
 		     struct mpf_error *err);
 void vv_paper_match(struct json_object *j, const struct vv_bench *b, const struct vv_table *paper);

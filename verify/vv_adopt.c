@@ -33,7 +33,7 @@ const char vv_variant_header[] = "variant,settings,film_energy,film_stress,drop_
 
 /* what one run of a variant gives */
 struct vrun {
-	int failed, ok;                        /* ok: the measures are there */
+	int failed, ok; /* ok: the measures are there */
 	double wall, energy, stress, p_int, p_mech, p_layer, rise, dmin;
 };
 
@@ -46,7 +46,7 @@ static int variant_run(const char *dir, int film, struct vrun *v, struct mpf_err
 	v->wall = NAN;
 	snprintf(path, sizeof path, "%s/run.json", dir);
 	if (access(path, F_OK) != 0) {
-		v->failed = 1;   /* mpf refused the case: no run to measure */
+		v->failed = 1; /* mpf refused the case: no run to measure */
 		return MPF_OK;
 	}
 	int st = data_run_read(path, &run, err);
@@ -67,8 +67,9 @@ static int variant_run(const char *dir, int film, struct vrun *v, struct mpf_err
 		R = sqrt(run.fluid * (dc.c.l0 * dc.c.l0) / M_PI);
 	}
 	struct data_series s;
-	const char *names[] = { "t", "etotal", "emech", "dmin", "es", "ep", "piyy", "pixx", "p_int", "pm_int",
-				"p_layer" };
+	const char *names[] = {
+		"t", "etotal", "emech", "dmin", "es", "ep", "piyy", "pixx", "p_int", "pm_int", "p_layer"
+	};
 	enum { T, ET, EM, DMIN, ES, EP, PIYY, PIXX, P6, PM, PL, NCOL };
 	const double *col[NCOL];
 	if ((st = vv_series_read(dir, &s, names, col, NCOL, 0, err)))
@@ -147,8 +148,8 @@ int vv_adopt(const char *study, const char *out, size_t *nrows, struct mpf_error
 	if (st)
 		return st;
 	enum { VARIANT, SETTINGS, FILM_STRESS, DROP_MECH, FILM_RISE, DROP_RISE, FILM_DMIN, DROP_DMIN, NNEED };
-	static const char *const need[NNEED] = { "variant", "settings", "film_stress", "drop_p_mech_R",
-						 "film_energy_rise", "drop_energy_rise", "film_dmin", "drop_dmin" };
+	static const char *const need[NNEED] = { "variant",          "settings",         "film_stress", "drop_p_mech_R",
+						 "film_energy_rise", "drop_energy_rise", "film_dmin",   "drop_dmin" };
 	int c[NNEED];
 	for (int k = 0; k < NNEED; k++)
 		if ((c[k] = data_text_col(&t, need[k])) < 0) {
@@ -158,7 +159,8 @@ int vv_adopt(const char *study, const char *out, size_t *nrows, struct mpf_error
 	a.ncol = t.ncol + NADD;
 	a.n = t.n;
 	snprintf(a.comment, sizeof a.comment, "%s", t.comment);
-	if (!(a.name = calloc(a.ncol, sizeof *a.name)) || !(a.cell = calloc(a.ncol * (a.n ? a.n : 1), sizeof *a.cell))) {
+	if (!(a.name = calloc(a.ncol, sizeof *a.name)) ||
+	    !(a.cell = calloc(a.ncol * (a.n ? a.n : 1), sizeof *a.cell))) {
 		st = mpf_fail(err, MPF_ENOMEM, "out of memory");
 		goto done;
 	}
@@ -212,7 +214,8 @@ int vv_variant_main(int argc, char **argv)
 		return 0;
 	}
 	if (argc != 5) {
-		fprintf(stderr, "vv variant: expected a folder, a name and the settings (vv variant DIR NAME SETTINGS)\n");
+		fprintf(stderr,
+			"vv variant: expected a folder, a name and the settings (vv variant DIR NAME SETTINGS)\n");
 		return 2;
 	}
 	struct mpf_error err = { 0 };

@@ -23,8 +23,8 @@ double vv_eq12_period(double sigma, double rho, double R)
 	return 2.0 * M_PI * sqrt(rho * R * R * R / (6.0 * sigma));
 }
 
-void vv_sigma_oscillation(double rho, double R, double omega, double err_omega, double gamma,
-			  double err_gamma, double *sigma, double *err)
+void vv_sigma_oscillation(double rho, double R, double omega, double err_omega, double gamma, double err_gamma,
+			  double *sigma, double *err)
 {
 	/* omega_0^2 = omega_d^2 + gamma^2 (docs/model.md, 2D theory) */
 	*sigma = vv_eq12_sigma(omega * omega + gamma * gamma, rho, R);

@@ -18,7 +18,7 @@
 
 #include "vv.h"
 
-#define MAX_ROWS 64
+#define MAX_ROWS   64
 #define ROW_FIELDS 64
 
 /* the columns of a row.csv line: the plan's settings, vv row's cells, the folder */
@@ -96,7 +96,7 @@ static int combine(int argc, char **argv)
 static int cell(const char *path, const char *column, const char *model)
 {
 	struct data_text t;
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (data_text_read(path, &t, &err)) {
 		fprintf(stderr, "vv calibrate: %s\n", err.msg);
 		return 2;

@@ -27,8 +27,10 @@ static const struct vkey vkeys[] = {
 	{ "method", T_WORD, F(method), 0, 0, "analysis: oscillation | laplace | menisci | film" },
 	{ "data_name", T_WORD, F(data_name), 0, 0, "stem of the figure-data files (default: the case name)" },
 	{ "checks", T_WORDS, F(checks), 0, 0, "checks that apply: kernel clustering conservation es_final" },
-	{ "galilean", T_WORD, F(galilean), 0, 0, "variant that must stay with realisation 1 at least as long as realisation 2 does (Galilean invariance)" },
-	{ "known", T_KNOWN, F(known), 0, 0, "CHECK TEXT: why CHECK is known to fail (repeatable; shown with the failure)" },
+	{ "galilean", T_WORD, F(galilean), 0, 0,
+	  "variant that must stay with realisation 1 at least as long as realisation 2 does (Galilean invariance)" },
+	{ "known", T_KNOWN, F(known), 0, 0,
+	  "CHECK TEXT: why CHECK is known to fail (repeatable; shown with the failure)" },
 	{ "realisations", T_INT, F(realisations), 1, VV_MAX_REAL, "runs per radius, seeds 1..K" },
 	{ "perturb", T_NUM, F(perturb), 0, 0.5, "perturbation of the initial sites, units of l0" },
 	{ "radii", T_RADII, F(radii), 1e-6, 1e3, "disk radii, one run set each (fluid_disk = cx cy R)" },
@@ -42,14 +44,16 @@ static const struct vkey vkeys[] = {
 	{ "wall_margin", T_NUM, F(wall_margin), 0, 1e6, "meniscus points at least this far from the walls" },
 	{ "variant", T_VARIANT, F(variant), 0, 0, "NAME key=value ...: an extra run (seed 1)" },
 	{ "subsets", T_WORDS, F(subsets), 0, 0, "the subsets that run this benchmark (default: full ci)" },
-	{ "sigma_input", T_NUM, F(sigma_input), 0, 1e9, "another code's runs: the sigma it was given (docs/foreign.md)" },
-	{ "rho_outer", T_NUM, F(rho_outer), 0, 1e9, "another code's drop: the density of the fluid around it (default 0)" },
+	{ "sigma_input", T_NUM, F(sigma_input), 0, 1e9,
+	  "another code's runs: the sigma it was given (docs/foreign.md)" },
+	{ "rho_outer", T_NUM, F(rho_outer), 0, 1e9,
+	  "another code's drop: the density of the fluid around it (default 0)" },
 };
 #define NVKEYS (sizeof vkeys / sizeof vkeys[0])
 
 struct vctx {
 	struct vv_case *vc;
-	int pass;                  /* 0: plain keys; 1: ci_ keys (CI subset only) */
+	int pass; /* 0: plain keys; 1: ci_ keys (CI subset only) */
 	int have_msg;
 	char msg[600];
 	unsigned char given[NVKEYS];
@@ -119,8 +123,10 @@ static int set_vkey(struct vctx *x, const struct vkey *k, const char *key, const
 				if (strchr(s, '=') || strlen(s) >= sizeof w->name)
 					return vfail(x, key, "'%s': expected NAME key=value ...", value);
 				strcpy(w->name, s);
-			} else if (!strchr(s, '=') || w->nsets == VV_MAX_SETS || strlen(s) >= 128 || strpbrk(s, "'\"$")) {
-				return vfail(x, key, "'%s': expected NAME key=value ... (commas inside a value)", value);
+			} else if (!strchr(s, '=') || w->nsets == VV_MAX_SETS || strlen(s) >= 128 ||
+				   strpbrk(s, "'\"$")) {
+				return vfail(x, key, "'%s': expected NAME key=value ... (commas inside a value)",
+					     value);
 			} else {
 				strcpy(w->sets[w->nsets++], s);
 			}
@@ -130,7 +136,10 @@ static int set_vkey(struct vctx *x, const struct vkey *k, const char *key, const
 		vc->nvariants++;
 		return 1;
 	}
-	case T_INT: case T_NUM: case T_VEC2: case T_RADII: {
+	case T_INT:
+	case T_NUM:
+	case T_VEC2:
+	case T_RADII: {
 		int want = k->type == T_VEC2 ? 2 : k->type == T_RADII ? 0 : 1;
 		if (!parse_nums(value, v, k->type == T_RADII ? VV_MAX_RADII : 2, &n) || (want && n != want) || n == 0)
 			return vfail(x, key, "'%s' is not the right count of numbers", value);
@@ -155,7 +164,7 @@ static int vhandler(void *user, const char *section, const char *name, const cha
 {
 	struct vctx *x = user;
 	if (strcmp(section, "verify") != 0)
-		return 1;  /* the solver's keys: case_load checks them */
+		return 1; /* the solver's keys: case_load checks them */
 	int ci = strncmp(name, "ci_", 3) == 0;
 	const char *key = ci ? name + 3 : name;
 	for (size_t i = 0; i < NVKEYS; i++) {
@@ -213,8 +222,7 @@ static int read_verify(struct vv_case *vc, const char *text, const char *path, u
 	for (x.pass = 0; x.pass <= (strcmp(vc->subset, "ci") == 0); x.pass++) {
 		int rc = ini_parse_string(text, vhandler, &x);
 		if (rc)
-			return mpf_fail(err, MPF_EINPUT, "%s:%d: %s", path, rc,
-					x.have_msg ? x.msg : "syntax error");
+			return mpf_fail(err, MPF_EINPUT, "%s:%d: %s", path, rc, x.have_msg ? x.msg : "syntax error");
 		if (x.pass == 0)
 			memcpy(given, x.given, NVKEYS);
 	}
@@ -222,8 +230,7 @@ static int read_verify(struct vv_case *vc, const char *text, const char *path, u
 }
 
 /* What the [verify] keys must satisfy together and with the case. */
-static int check_verify(struct vv_case *vc, const char *path, const unsigned char given[NVKEYS],
-			struct mpf_error *err)
+static int check_verify(struct vv_case *vc, const char *path, const unsigned char given[NVKEYS], struct mpf_error *err)
 {
 	if (!given[0])
 		return mpf_fail(err, MPF_EINPUT, "%s: [verify] needs the key 'method'", path);
@@ -242,9 +249,12 @@ static int check_verify(struct vv_case *vc, const char *path, const unsigned cha
 				return mpf_fail(err, MPF_EINPUT, "%s: [verify] method '%s' needs the key '%s'", path,
 						vc->method, vkeys[i].name);
 		}
-	if (vc->c.end_watch && (!(vc->avg_window > 0) || fabs(vc->avg_window - vc->c.end_window) > 1e-12 * vc->c.end_window))
-		return mpf_fail(err, MPF_EINPUT, "%s: [verify] key 'avg_window' (%g) must equal the case's end_window (%g): "
-				"the run ends at the end of its averaging window", path, vc->avg_window, vc->c.end_window);
+	if (vc->c.end_watch &&
+	    (!(vc->avg_window > 0) || fabs(vc->avg_window - vc->c.end_window) > 1e-12 * vc->c.end_window))
+		return mpf_fail(err, MPF_EINPUT,
+				"%s: [verify] key 'avg_window' (%g) must equal the case's end_window (%g): "
+				"the run ends at the end of its averaging window",
+				path, vc->avg_window, vc->c.end_window);
 	if (!vc->subsets[0])
 		snprintf(vc->subsets, sizeof vc->subsets, "full ci");
 	for (const char *p = vc->subsets; *p;) {
@@ -263,15 +273,15 @@ static int check_verify(struct vv_case *vc, const char *path, const unsigned cha
 		for (int i = 0; i < vc->nvariants; i++)
 			found |= strcmp(vc->variant[i].name, vc->galilean) == 0;
 		if (!found)
-			return mpf_fail(err, MPF_EINPUT, "%s: [verify] key 'galilean': no variant '%s'", path, vc->galilean);
+			return mpf_fail(err, MPF_EINPUT, "%s: [verify] key 'galilean': no variant '%s'", path,
+					vc->galilean);
 	}
 	return MPF_OK;
 }
 
 /* vv_case_load and vv_case_load_text: the case and its [verify] section from one text,
    the file's (read once, with the solver's guards) when text is NULL */
-static int case_from(struct vv_case *vc, const char *path, const char *text, const char *subset,
-		     struct mpf_error *err)
+static int case_from(struct vv_case *vc, const char *path, const char *text, const char *subset, struct mpf_error *err)
 {
 	memset(vc, 0, sizeof *vc);
 	if (strcmp(subset, "full") && strcmp(subset, "ci"))
@@ -307,8 +317,7 @@ int vv_case_load(struct vv_case *vc, const char *path, const char *subset, struc
 	return case_from(vc, path, NULL, subset, err);
 }
 
-int vv_case_load_text(struct vv_case *vc, const char *text, const char *name, const char *subset,
-		      struct mpf_error *err)
+int vv_case_load_text(struct vv_case *vc, const char *text, const char *name, const char *subset, struct mpf_error *err)
 {
 	return case_from(vc, name, text, subset, err);
 }

@@ -31,8 +31,7 @@ struct lattice {
 
 /* The lattice of one run's parameters, unperturbed; fields on the interior particles
    (no free-surface particle within r_es, solver/diagnostics.c). */
-static int lattice_check(const struct vv_case *vc, const struct vv_run *r, struct lattice *L,
-			 struct mpf_error *err)
+static int lattice_check(const struct vv_case *vc, const struct vv_run *r, struct lattice *L, struct mpf_error *err)
 {
 	const char *sets[VV_MAX_SETS + 6];
 	int ns = 0;
@@ -91,8 +90,8 @@ static int lattice_check(const struct vv_case *vc, const struct vv_run *r, struc
 			sf += fabs(d[i] + d[j]) * c;
 			sd += fabs((u[j] - u[i]) * op->cx[e] + (v[j] - v[i]) * op->cy[e]);
 		}
-		fy[i] = hypot(fx[i] + V * gr[0], fy[i] + V * gr[1]) / (V * sf);  /* gradient error */
-		fx[i] = sd;                                                      /* divergence scale */
+		fy[i] = hypot(fx[i] + V * gr[0], fy[i] + V * gr[1]) / (V * sf); /* gradient error */
+		fx[i] = sd;                                                     /* divergence scale */
 	}
 	ops_divergence(&s, u, v, d);
 	for (size_t i = 0; i < nf; i++) {
@@ -136,7 +135,7 @@ static int kernel_checks(const struct vv_case *vc, const struct vv_run *runs, in
 	long nmin = -1;
 	for (int i = 0; i < nruns; i++) {
 		if (runs[i].extra || runs[i].k != 1)
-			continue;  /* one lattice per radius */
+			continue; /* one lattice per radius */
 		int st = lattice_check(vc, &runs[i], &L, err);
 		if (st)
 			return st;
@@ -150,19 +149,21 @@ static int kernel_checks(const struct vv_case *vc, const struct vv_run *runs, in
 	}
 	char nm[96];
 	const char *where = "over the interior particles of the initial lattice (fewest";
-#define KCHECK(key, val, what)                                                                         \
-	name_of(nm, sizeof nm, vc, key);                                                               \
-	vv_check_add(ck, nm, nmin > 0 ? (val) : NAN, 0, VV_ROUNDOFF, 1, "max %s %s: %ld per lattice)", what, \
-		     where, nmin)
+#define KCHECK(key, val, what)                                                                                      \
+	name_of(nm, sizeof nm, vc, key);                                                                            \
+	vv_check_add(ck, nm, nmin > 0 ? (val) : NAN, 0, VV_ROUNDOFF, 1, "max %s %s: %ld per lattice)", what, where, \
+		     nmin)
 	KCHECK("kernel_n0", w.n0, "|n_i - N0| / N0");
 	KCHECK("kernel_rho_s", w.rhos, "|rho_s - rho0| / rho0 (Eq. (8))");
 	KCHECK("kernel_p_s", w.ps, "|P_s| / (a rho0) (Eq. (8))");
-	KCHECK("kernel_divergence", w.div, "|div(A x) - tr A| / sum_j |(u_j - u_i) . c_ij| (Eq. (4), M0 normalisation)");
+	KCHECK("kernel_divergence", w.div,
+	       "|div(A x) - tr A| / sum_j |(u_j - u_i) . c_ij| (Eq. (4), M0 normalisation)");
 	KCHECK("kernel_gradient", w.grad, "|F + V grad f| / (V sum_j |f_i + f_j| |c_ij|) for a linear f (Eq. (5))");
 #undef KCHECK
 	name_of(nm, sizeof nm, vc, "es_localised");
-	vv_check_add(ck, nm, w.share, 0, 0.999, 0,
-		     "share of E_s (Eq. (10)) on fluid particles within r_es of the free surface, initial lattice (Fig. 5)");
+	vv_check_add(
+		ck, nm, w.share, 0, 0.999, 0,
+		"share of E_s (Eq. (10)) on fluid particles within r_es of the free surface, initial lattice (Fig. 5)");
 	return MPF_OK;
 }
 
@@ -204,9 +205,10 @@ static int clustering_check(const struct vv_case *vc, const struct vv_run *runs,
 		sd += (m[i] - mu) * (m[i] - mu) / (n - 1);
 	char nm[96];
 	name_of(nm, sizeof nm, vc, "clustering");
-	vv_check_add(ck, nm, n ? lo : NAN, sqrt(sd), VV_DMIN, 0,
-		     "smallest pair distance / l0 over all runs and times (run %s); docs/model.md: >= 0.5 or the particles cluster",
-		     where);
+	vv_check_add(
+		ck, nm, n ? lo : NAN, sqrt(sd), VV_DMIN, 0,
+		"smallest pair distance / l0 over all runs and times (run %s); docs/model.md: >= 0.5 or the particles cluster",
+		where);
 	return MPF_OK;
 }
 
@@ -284,24 +286,30 @@ static int conservation_checks(const struct vv_case *vc, const struct vv_run *ru
 	}
 	char nm[96];
 	name_of(nm, sizeof nm, vc, "momentum");
-	vv_check_add(ck, nm, mx[0], sd[0], 1e-10, 1,
-		     "max |P(t) - P(0)| / (m N v_rms(0)), worst of %d realisations; the implicit solve's residual is 1e-10", K);
+	vv_check_add(
+		ck, nm, mx[0], sd[0], 1e-10, 1,
+		"max |P(t) - P(0)| / (m N v_rms(0)), worst of %d realisations; the implicit solve's residual is 1e-10",
+		K);
 	name_of(nm, sizeof nm, vc, "angular_momentum");
 	vv_check_add(ck, nm, mx[1], sd[1], 1e-10, 1,
 		     "max |L(t) - L(0)| / (m N R^2 strain_rate), R = sqrt(N l0^2/pi), worst of %d realisations", K);
 	name_of(nm, sizeof nm, vc, "energy_budget");
 	if (dissipative)
-		vv_check_add(ck, nm, mx[2], sd[2], 0.01, 1,
-			     "max (E_total(t) - E_total(0)) / E_kin(0), E_total = E_kin + E_P + E_s + dissipated, worst of %d "
-			     "(full_implicit: no energy created; its own numerical dissipation, not booked, took %.3g E_kin(0))",
-			     K, loss);
+		vv_check_add(
+			ck, nm, mx[2], sd[2], 0.01, 1,
+			"max (E_total(t) - E_total(0)) / E_kin(0), E_total = E_kin + E_P + E_s + dissipated, worst of %d "
+			"(full_implicit: no energy created; its own numerical dissipation, not booked, took %.3g E_kin(0))",
+			K, loss);
 	else
-		vv_check_add(ck, nm, mx[2], sd[2], 0.01, 1,
-			     "max |E_total(t) - E_total(0)| / E_kin(0), E_total = E_kin + E_P + E_s + dissipated, worst of %d", K);
+		vv_check_add(
+			ck, nm, mx[2], sd[2], 0.01, 1,
+			"max |E_total(t) - E_total(0)| / E_kin(0), E_total = E_kin + E_P + E_s + dissipated, worst of %d",
+			K);
 	name_of(nm, sizeof nm, vc, "emech_monotone");
 	vv_check_add(ck, nm, mx[3], sd[3], 1.0, 1,
 		     "largest rise of E_mech above its running minimum / (C dt max|d(E_P+E_s+E_g)/dt|), C = %g: "
-		     "worst rise %.4g against %.4g", VV_ENERGY_C, rise, tol);
+		     "worst rise %.4g against %.4g",
+		     VV_ENERGY_C, rise, tol);
 	return MPF_OK;
 }
 
@@ -316,7 +324,8 @@ static double departure(const struct vv_run *a, const struct vv_run *b)
 	if (read_series(a, &s, &e))
 		return NAN;
 	if (!read_series(b, &q, &e)) {
-		const double *ta = data_series_col(&s, "t"), *ra = data_series_col(&s, "rx"), *rb = data_series_col(&q, "rx");
+		const double *ta = data_series_col(&s, "t"), *ra = data_series_col(&s, "rx"),
+			     *rb = data_series_col(&q, "rx");
 		if (ta && ra && rb && s.n > 0 && q.n > 0)
 			t = INFINITY;
 		for (size_t k = 0; isinf(t) && k < s.n && k < q.n; k++)
@@ -367,11 +376,13 @@ static void galilean_check(const struct vv_case *vc, const struct vv_run *runs, 
 	   that depends on the frame parts the copy at once; a translation that changes the
 	   trajectory by less than that perturbation passes. The sigma difference stays in
 	   the detail. */
-	vv_check_add(ck, nm, vv_galilean_value(dt, d2), 0, 1.0, 1,
-		     "t_part(realisation 2) / t_part(%s): the x radii part from s1's by 1e-6 R at t = %g (%s) "
-		     "and t = %g (realisation 2, displaced by order 1e-9 l0 at the start); sigma %.5g (%s) vs %.5g (s1), %.2g%% apart "
-		     "(realisation spread %.2g%%)", vc->galilean, dt, vc->galilean, d2, st, vc->galilean, s1,
-		     100 * fabs(st - s1) / s1, 100 * b->sigma_spread / b->sigma);
+	vv_check_add(
+		ck, nm, vv_galilean_value(dt, d2), 0, 1.0, 1,
+		"t_part(realisation 2) / t_part(%s): the x radii part from s1's by 1e-6 R at t = %g (%s) "
+		"and t = %g (realisation 2, displaced by order 1e-9 l0 at the start); sigma %.5g (%s) vs %.5g (s1), %.2g%% apart "
+		"(realisation spread %.2g%%)",
+		vc->galilean, dt, vc->galilean, d2, st, vc->galilean, s1, 100 * fabs(st - s1) / s1,
+		100 * b->sigma_spread / b->sigma);
 }
 
 /* The surface energy per particle of a final state: the share within r_es of the
@@ -382,7 +393,7 @@ static int es_final_check(const struct vv_case *vc, const struct vv_run *runs, i
 	const struct vv_run *r = NULL;
 	for (int i = 0; i < nruns; i++)
 		if (!runs[i].extra && runs[i].k == 1 && runs[i].found)
-			r = &runs[i];  /* the last radius: the largest drop as listed */
+			r = &runs[i]; /* the last radius: the largest drop as listed */
 	char nm[96], path[700];
 	name_of(nm, sizeof nm, vc, "es_final");
 	if (!r) {
@@ -406,8 +417,10 @@ static int es_final_check(const struct vv_case *vc, const struct vv_run *runs, i
 		data_snap_free(&s);
 		return mpf_fail(err, MPF_EIO, "%s: cannot write", path);
 	}
-	fprintf(f, "# %s, %s, t = %g: surface energy per particle (Eq. (10) summand), seed Fig. 5\n"
-		"x,y,type,surface,interior,e_s\n", vc->name, r->variant, s.t);
+	fprintf(f,
+		"# %s, %s, t = %g: surface energy per particle (Eq. (10) summand), seed Fig. 5\n"
+		"x,y,type,surface,interior,e_s\n",
+		vc->name, r->variant, s.t);
 	double tot = 0, near = 0;
 	for (size_t i = 0; i < s.n; i++) {
 		fprintf(f, "%.9g,%.9g,%d,%d,%d,%.6g\n", s.x[i], s.y[i], (int)type[i], (int)sf[i], (int)in[i], es[i]);
@@ -434,7 +447,9 @@ int vv_check_case(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 		if (!runs[i].ok) {
 			bad++;
 			snprintf(why + strlen(why), sizeof why - strlen(why), "%s: %s; ", runs[i].variant,
-				 !runs[i].found ? "no run.json" : runs[i].message[0] ? runs[i].message : "did not reach t_end");
+				 !runs[i].found       ? "no run.json"
+				 : runs[i].message[0] ? runs[i].message
+						      : "did not reach t_end");
 		}
 	name_of(nm, sizeof nm, vc, "runs_ok");
 	struct vv_check *c = vv_check_add(ck, nm, bad, 0, 0, 1, "runs that failed or are missing (of %d)%s%s", nruns,

@@ -11,7 +11,7 @@
 
 struct cost_row {
 	char line[400];
-	double ps;                 /* particle-steps as the table shows them, to 3 digits */
+	double ps; /* particle-steps as the table shows them, to 3 digits */
 };
 
 /* the most particle-steps first; equal ones by the line, the later name first */
@@ -59,7 +59,8 @@ int vv_cost_table(const char *root, FILE *out, struct mpf_error *err)
 	if (!st) {
 		qsort(r, k, sizeof *r, row_desc);
 		fputs("| run | particles | steps | particle-steps | wall [s] | us per particle-step |\n"
-		      "|---|---|---|---|---|---|\n", out);
+		      "|---|---|---|---|---|---|\n",
+		      out);
 		for (size_t i = 0; i < k; i++)
 			fprintf(out, "%s\n", r[i].line);
 		fprintf(out, "| **%zu runs** | | | **%.3g** | **%.0f** (summed) | |\n", k, ps_sum, wall_sum);

@@ -135,8 +135,7 @@ static int num(struct json_object *o, const char *key, double *v)
 int vv_coverage(const char *const *paths, int ng, FILE *out, double *pooled, struct mpf_error *err)
 {
 	if (ng < 2 || ng > VV_COVERAGE_MAX)
-		return mpf_fail(err, MPF_EINPUT, "coverage needs 2 to %d results files, got %d", VV_COVERAGE_MAX,
-				ng);
+		return mpf_fail(err, MPF_EINPUT, "coverage needs 2 to %d results files, got %d", VV_COVERAGE_MAX, ng);
 	struct json_object *res[VV_COVERAGE_MAX] = { 0 };
 	int st = MPF_OK;
 	for (int g = 0; g < ng && !st; g++)
@@ -156,8 +155,10 @@ int vv_coverage(const char *const *paths, int ng, FILE *out, double *pooled, str
 	double chi2_all = 0.0, expect_all = 0.0;
 	int dof_all = 0, kq[VV_COVERAGE_MAX * 4], nq = 0;
 	if (!st) {
-		fprintf(out, "estimate,sets,realisations,mean,sd_between_sets,rms_reported_error,ratio,chi2,dof,expected_chi2_per_dof,limit,ratio_p5_if_right,ratio_p95_if_right\n");
-		static const char *const keys[][2] = { { "sigma", "sigma_err" }, { "sigma_energy", "sigma_energy_err" } };
+		fprintf(out,
+			"estimate,sets,realisations,mean,sd_between_sets,rms_reported_error,ratio,chi2,dof,expected_chi2_per_dof,limit,ratio_p5_if_right,ratio_p95_if_right\n");
+		static const char *const keys[][2] = { { "sigma", "sigma_err" },
+						       { "sigma_energy", "sigma_energy_err" } };
 		json_object_object_foreach(b0, name, v0)
 		{
 			(void)v0;
@@ -168,16 +169,18 @@ int vv_coverage(const char *const *paths, int ng, FILE *out, double *pooled, str
 					struct json_object *b, *o;
 					if (!json_object_object_get_ex(res[g], "benchmarks", &b) || !b ||
 					    !json_object_object_get_ex(b, name, &o) || !o) {
-						st = mpf_fail(err, MPF_EIO, "%s: no benchmark '%s' (it is in %s)", paths[g],
-							      name, paths[0]);
+						st = mpf_fail(err, MPF_EIO, "%s: no benchmark '%s' (it is in %s)",
+							      paths[g], name, paths[0]);
 						break;
 					}
 					int hx = num(o, keys[k][0], &x[g]), he = num(o, keys[k][1], &e[g]);
 					if (g == 0 && !hx)
-						break;   /* this benchmark has no such estimate */
+						break; /* this benchmark has no such estimate */
 					if (!hx || !he || e[g] <= 0.0) {
-						st = mpf_fail(err, MPF_EIO, "%s: benchmark '%s': key '%s' or '%s' missing, not a number or not positive",
-							      paths[g], name, keys[k][0], keys[k][1]);
+						st = mpf_fail(
+							err, MPF_EIO,
+							"%s: benchmark '%s': key '%s' or '%s' missing, not a number or not positive",
+							paths[g], name, keys[k][0], keys[k][1]);
 						break;
 					}
 					int kr = realisations(o);
@@ -188,10 +191,13 @@ int vv_coverage(const char *const *paths, int ng, FILE *out, double *pooled, str
 					continue;
 				int dof;
 				double m, sd, rms;
-				double c = vv_coverage_chi2(x, e, ng, &dof, &m, &sd, &rms), ex = vv_coverage_expect(ng, kmin);
+				double c = vv_coverage_chi2(x, e, ng, &dof, &m, &sd, &rms),
+				       ex = vv_coverage_expect(ng, kmin);
 				if (!isfinite(ex)) {
-					st = mpf_fail(err, MPF_EIO, "%s: benchmark '%s': %d realisations per set, too few for the expectation (G (K - 1) > 2)",
-						      paths[0], name, kmin);
+					st = mpf_fail(
+						err, MPF_EIO,
+						"%s: benchmark '%s': %d realisations per set, too few for the expectation (G (K - 1) > 2)",
+						paths[0], name, kmin);
 					break;
 				}
 				double lo = NAN, hi = NAN;
@@ -199,8 +205,8 @@ int vv_coverage(const char *const *paths, int ng, FILE *out, double *pooled, str
 					st = mpf_fail(err, MPF_ENOMEM, "coverage: out of memory");
 					break;
 				}
-				fprintf(out, "%s.%s,%d,%d,%.6g,%.4g,%.4g,%.3f,%.3f,%d,%.3f,,%.3f,%.3f\n", name, keys[k][0], ng,
-					kmin, m, sd, rms, sqrt(c / dof / ex), c, dof, ex, lo, hi);
+				fprintf(out, "%s.%s,%d,%d,%.6g,%.4g,%.4g,%.3f,%.3f,%d,%.3f,,%.3f,%.3f\n", name,
+					keys[k][0], ng, kmin, m, sd, rms, sqrt(c / dof / ex), c, dof, ex, lo, hi);
 				if (nq < VV_COVERAGE_MAX * 4)
 					kq[nq++] = kmin;
 				chi2_all += c;

@@ -15,8 +15,8 @@
 
 #include "vv.h"
 
-int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
-		  struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err)
+int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b,
+		  struct vv_checks *ck, struct mpf_error *err)
 {
 	const struct case_params *c = &vc->c;
 	double Lx = c->periodic_x[1] - c->periodic_x[0];
@@ -28,8 +28,10 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	FILE *f = vv_data_open(datadir, vc->data_name, "_film.csv", err);
 	if (!f)
 		return err->code;
-	fprintf(f, "# %s: surface stress (int p_yy - p_xx dA) / (2 Lx) and surface energy (Es + Ep) / (2 Lx)\n"
-		"run,t,stress,energy\n", vc->name);
+	fprintf(f,
+		"# %s: surface stress (int p_yy - p_xx dA) / (2 Lx) and surface energy (Es + Ep) / (2 Lx)\n"
+		"run,t,stress,energy\n",
+		vc->name);
 	for (int i = 0; i < nruns; i++) {
 		struct vv_run *r = &runs[i];
 		b->run_sigma[i] = NAN;
@@ -55,7 +57,7 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 		for (size_t k = 0; k < s.n; k++) {
 			stress[k] = (col[2][k] - col[1][k]) / (2 * Lx);
 			energy[k] = (col[3][k] + col[4][k]) / (2 * Lx);
-			dens[k] = col[5][k] / (2 * Lx);  /* surface particles per length of face */
+			dens[k] = col[5][k] / (2 * Lx); /* surface particles per length of face */
 			fprintf(f, "%s,%.6g,%.9g,%.9g\n", r->variant, col[0][k], stress[k], energy[k]);
 		}
 		double t1 = col[0][s.n - 1], t0 = t1 - vc->avg_window;
@@ -104,23 +106,27 @@ int vv_judge_film(const struct vv_case *vc, struct vv_run *runs, int nruns, cons
 	vv_put_array(b, "surface_particles_per_length_k", spl, K);
 	vv_put_array(b, "stress_drift_k", drift, K);
 	vv_put_array(b, "settled", still, K);
-	vv_put_text(b, "sigma_err_note", "per run: block-averaged se of the time mean; over the realisations: "
+	vv_put_text(b, "sigma_err_note",
+		    "per run: block-averaged se of the time mean; over the realisations: "
 		    "se = sqrt(max(sd^2, rms se^2) / K)");
 	vv_equilibrium_report(vc, b, ck, "the stress", "realisations", K - nstill, K);
 	/* every realisation on its own: particles per length of face against stress, energy */
 	if (!(f = vv_data_open(datadir, vc->data_name, "_runs.csv", err)))
 		return err->code;
-	fprintf(f, "# %s: per realisation, averaged over the last %g: n_surf / (2 Lx) (mpf's surface flag, both\n"
-		"# faces), surface stress, surface energy\nrealisation,surface_per_length,stress,energy\n", vc->name,
-		vc->avg_window);
+	fprintf(f,
+		"# %s: per realisation, averaged over the last %g: n_surf / (2 Lx) (mpf's surface flag, both\n"
+		"# faces), surface stress, surface energy\nrealisation,surface_per_length,stress,energy\n",
+		vc->name, vc->avg_window);
 	for (int k = 0; k < K; k++)
 		fprintf(f, "%d,%.6g,%.9g,%.9g\n", k + 1, spl[k], b->sigma_k[k], en[k]);
 	fclose(f);
 	char per[256] = "";
 	for (int k = 0; k < K && strlen(per) < sizeof per - 32; k++)
-		snprintf(per + strlen(per), sizeof per - strlen(per), "%s%.4f/%.4f", k ? " " : "", b->sigma_k[k], en[k]);
-	snprintf(b->summary, sizeof b->summary,
-		 "surface stress %.4f +- %.4f, surface energy %.4f +- %.4f, settled %d/%d; stress/energy per realisation %s",
-		 b->sigma, b->sigma_err, E, me.se, nstill, K, per);
+		snprintf(per + strlen(per), sizeof per - strlen(per), "%s%.4f/%.4f", k ? " " : "", b->sigma_k[k],
+			 en[k]);
+	snprintf(
+		b->summary, sizeof b->summary,
+		"surface stress %.4f +- %.4f, surface energy %.4f +- %.4f, settled %d/%d; stress/energy per realisation %s",
+		b->sigma, b->sigma_err, E, me.se, nstill, K, per);
 	return MPF_OK;
 }

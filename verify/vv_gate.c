@@ -29,8 +29,8 @@ static void __attribute__((format(printf, 2, 3))) add_failure(struct vv_gate *g,
    realisations when chaos redraws them (the CI rise's equilibrium count went from 3 of 3
    to 2 of 3 under a harmless rebuild), so a tolerance on it says no more than its verdict
    does. The line can still fail: when every realisation passes the check. */
-static void regress(struct vv_gate *g, const char *sec, const struct vv_table *gate, const char *name,
-		    double value, int pass)
+static void regress(struct vv_gate *g, const char *sec, const struct vv_table *gate, const char *name, double value,
+		    int pass)
 {
 	const char *e = vv_table_get(gate, sec, name);
 	if (!e) {
@@ -42,7 +42,7 @@ static void regress(struct vv_gate *g, const char *sec, const struct vv_table *g
 			add_failure(g, "%s = %.6g fails its check (recorded passing)", name, value);
 		return;
 	}
-	if (strncmp(e, "fail", 4) == 0 && (!e[4] || e[4] == ' ' || e[4] == '\t')) {  /* a comment may follow */
+	if (strncmp(e, "fail", 4) == 0 && (!e[4] || e[4] == ' ' || e[4] == '\t')) { /* a comment may follow */
 		if (pass)
 			add_failure(g, "%s = %.6g passes its check (recorded failing): record it afresh", name, value);
 		return;
@@ -116,7 +116,8 @@ static void regress_estimate(struct vv_gate *g, const char *sec, const struct vv
 	}
 	double v, se;
 	char dof[32], role[16];
-	if (sscanf(e, "%lf %lf %31s %15s", &v, &se, dof, role) != 4 || (strcmp(role, "gate") && strcmp(role, "report"))) {
+	if (sscanf(e, "%lf %lf %31s %15s", &v, &se, dof, role) != 4 ||
+	    (strcmp(role, "gate") && strcmp(role, "report"))) {
 		add_failure(g, "%s: expected value '%s' is not 'value se dof gate|report' (record it afresh)", name, e);
 		return;
 	}
@@ -133,8 +134,8 @@ static void regress_estimate(struct vv_gate *g, const char *sec, const struct vv
 	l->diff = value - v;
 	l->pass = fabs(l->diff) <= l->tol;
 	if (l->gate && !l->pass)
-		add_failure(g, "%s = %.6g outside the recorded %.6g +- %.3g (k = %.2f, nu = %.3g)", name, value, v, l->tol,
-			    l->k, l->nu);
+		add_failure(g, "%s = %.6g outside the recorded %.6g +- %.3g (k = %.2f, nu = %.3g)", name, value, v,
+			    l->tol, l->k, l->nu);
 }
 
 /* the redraw error of a benchmark's sigma, or of the estimate KEY (sigma_energy) */
@@ -238,7 +239,8 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 	double ratio = vv_table_num(paper, "band", "max_over_min");
 	const char *list = vv_table_get(gate, "reproduction", "benchmarks");
 	if (!list || isnan(lo) || isnan(hi) || isnan(ratio))
-		return mpf_fail(err, MPF_EINPUT, "gate: need [reproduction] benchmarks in gate.ini and [band] "
+		return mpf_fail(err, MPF_EINPUT,
+				"gate: need [reproduction] benchmarks in gate.ini and [band] "
 				"sigma_min, sigma_max, max_over_min in paper.ini");
 	char buf[256];
 	snprintf(buf, sizeof buf, "%s", list);
@@ -346,8 +348,10 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 			e[k] = ae ? ae->v : NAN;
 		}
 		if (n != 2) {
-			snprintf(g->energy_note, sizeof g->energy_note, "gate.ini [consistency_energy] names %d benchmarks, "
-				 "not 2", n);
+			snprintf(g->energy_note, sizeof g->energy_note,
+				 "gate.ini [consistency_energy] names %d benchmarks, "
+				 "not 2",
+				 n);
 			g->energy_pass = 0;
 		} else if (!x[0] || !x[1]) {
 			/* a judge of some of the case files (make verify-film): not measured here */
@@ -368,7 +372,8 @@ int vv_gate_apply(const struct vv_table *gate, const struct vv_table *paper, con
 				 g->energy_tol, g->energy_k, g->energy_nu);
 		}
 	}
-	const char *re = vv_table_get(gate, "regression", "enforced"), *pe = vv_table_get(gate, "reproduction", "enforced");
+	const char *re = vv_table_get(gate, "regression", "enforced"),
+		   *pe = vv_table_get(gate, "reproduction", "enforced");
 	/* enforced unless said otherwise: "yes", or a list of the subsets whose record is current */
 	g->regression_enforced = !re || !strcmp(re, "yes") || vv_word_in(re, subset);
 	g->reproduction_enforced = pe && strcmp(pe, "yes") == 0;
@@ -410,14 +415,16 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
 	snprintf(buf, sizeof buf, "%s", list);
 	for (char *w = strtok(buf, " \t"); w && g->ntheory < 4; w = strtok(NULL, " \t")) {
 		const struct vv_bench *x = bench_named(b, nb, w);
-		const struct vv_item *v = x ? vv_get(x, "sigma_energy") : NULL, *e = x ? vv_get(x, "sigma_energy_err") : NULL;
+		const struct vv_item *v = x ? vv_get(x, "sigma_energy") : NULL,
+				     *e = x ? vv_get(x, "sigma_energy_err") : NULL;
 		if (!v || !e) {
 			/* a benchmark left out of this judge (make verify-film) is not held here;
 			   one judged without an energy route fails */
 			g->theory_pass &= !x;
 			if (at < sizeof g->theory_note)
 				at += (size_t)snprintf(g->theory_note + at, sizeof g->theory_note - at, "%s%s: %s",
-						       at ? "; " : "", w, x ? "no energy route" : "not judged in this run");
+						       at ? "; " : "", w,
+						       x ? "no energy route" : "not judged in this run");
 			continue;
 		}
 		struct vv_theory_line *l = &g->theory_lines[g->ntheory++];
@@ -432,11 +439,11 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
 		g->theory_pass &= l->pass;
 		if (at < sizeof g->theory_note)
 			at += (size_t)snprintf(g->theory_note + at, sizeof g->theory_note - at,
-					       "%s%s %.5f +- %.5f: %+.2g against %.2g (k = %.2f, nu = %.3g)", at ? "; " : "", w,
-					       l->value, l->se, l->diff, l->tol, l->k, l->nu);
+					       "%s%s %.5f +- %.5f: %+.2g against %.2g (k = %.2f, nu = %.3g)",
+					       at ? "; " : "", w, l->value, l->se, l->diff, l->tol, l->k, l->nu);
 	}
 	if (!g->ntheory && g->theory_pass)
-		g->theory_measured = 0;   /* none of them judged here */
+		g->theory_measured = 0; /* none of them judged here */
 	/* the stress routes: every benchmark's sigma against the face's surface stress */
 	for (int i = 0; i < nb && g->nstress < 8; i++)
 		if (isfinite(b[i].sigma)) {
@@ -450,8 +457,8 @@ void vv_gate_theory(const struct vv_table *gate, const char *subset, const struc
    and its role. A line gates when a redraw alone (a second draw with the same error)
    would be allowed less than max_rel of the value, k(2 nu) sqrt(2) se <= max_rel |v|;
    otherwise it is reported beside the gate, and the comment says why. */
-static void record_estimate(FILE *f, const char *bench, const char *key, double v, double se, double nu,
-			    double alpha, double mrel)
+static void record_estimate(FILE *f, const char *bench, const char *key, double v, double se, double nu, double alpha,
+			    double mrel)
 {
 	double tol = vv_gate_k(alpha, 2 * nu) * sqrt(2.0) * se;
 	int gates = isfinite(tol) && tol <= mrel * fabs(v);
@@ -465,8 +472,8 @@ static void record_estimate(FILE *f, const char *bench, const char *key, double 
 		gates ? "" : ": above max_rel, reported beside the gate");
 }
 
-int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, const struct vv_bench *b,
-		   int nb, const struct vv_checks *ck)
+int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, const struct vv_bench *b, int nb,
+		   const struct vv_checks *ck)
 {
 	double k = vv_table_num(gate, "regression", "k_sd"), rel = vv_table_num(gate, "regression", "rel_floor");
 	double alpha = vv_table_num(gate, "regression", "alpha"), mrel = vv_table_num(gate, "regression", "max_rel");
@@ -480,7 +487,8 @@ int vv_gate_record(FILE *f, const struct vv_table *gate, const char *subset, con
 		record_estimate(f, b[i].name, "sigma", b[i].sigma, se, nu, alpha, mrel);
 		if (vv_get(&b[i], "sigma_energy")) {
 			redraw_of(&b[i], "sigma_energy", &se, &nu);
-			record_estimate(f, b[i].name, "sigma_energy", vv_get(&b[i], "sigma_energy")->v, se, nu, alpha, mrel);
+			record_estimate(f, b[i].name, "sigma_energy", vv_get(&b[i], "sigma_energy")->v, se, nu, alpha,
+					mrel);
 		}
 	}
 	for (size_t i = 0; i < ck->n; i++) {

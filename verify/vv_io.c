@@ -164,8 +164,8 @@ void vv_bench_realisations(struct vv_bench *b)
 	b->sigma_spread = n > 1 ? sqrt(q / (n - 1)) : n ? 0.0 : NAN;
 }
 
-struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double value, double sd,
-			      double limit, int upper, const char *fmt, ...)
+struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double value, double sd, double limit, int upper,
+			      const char *fmt, ...)
 {
 	if (ck->n == ck->cap) {
 		size_t cap = ck->cap ? 2 * ck->cap : 32;
@@ -182,7 +182,7 @@ struct vv_check *vv_check_add(struct vv_checks *ck, const char *name, double val
 	c->sd = sd;
 	c->limit = limit;
 	c->upper = upper;
-	c->pass = upper ? value <= limit : value >= limit;  /* NaN fails either way */
+	c->pass = upper ? value <= limit : value >= limit; /* NaN fails either way */
 	va_list ap;
 	va_start(ap, fmt);
 	vsnprintf(c->reason, sizeof c->reason, fmt, ap);

@@ -63,8 +63,8 @@ int vv_fit_line_birge(const double *x, const double *y, const double *w, size_t 
 	return st;
 }
 
-int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
-		     struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err)
+int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b,
+		     struct vv_checks *ck, struct mpf_error *err)
 {
 	const struct case_params *c = &vc->c;
 	int nr = vc->nradii, K = vc->realisations, st;
@@ -270,7 +270,8 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	FILE *f = vv_data_open(datadir, vc->data_name, ".csv", err);
 	if (!f)
 		return err->code;
-	fprintf(f, "# %s: interior pressure time-averaged over the last %g of each run, mean of %d realisations;\n"
+	fprintf(f,
+		"# %s: interior pressure time-averaged over the last %g of each run, mean of %d realisations;\n"
 		"# R = sqrt(N l0^2 / pi); p_in: Eq. (6); p_mech: mechanical (virial), the measure of record;\n"
 		"# settled = 0: the drop did not meet the equilibrium rule\n"
 		"# energy_per_length: (E_s + E_P) / (2 pi R), the energy route, beside\n"
@@ -284,9 +285,11 @@ int vv_judge_laplace(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	   energy per length (docs/findings.md: the stress follows the surface's density) */
 	if (!(f = vv_data_open(datadir, vc->data_name, "_runs.csv", err)))
 		return err->code;
-	fprintf(f, "# %s: per run, averaged over the last %g: n_surf / (2 pi R) (mpf's surface flag), P_mech R,\n"
+	fprintf(f,
+		"# %s: per run, averaged over the last %g: n_surf / (2 pi R) (mpf's surface flag), P_mech R,\n"
 		"# (E_s + E_P) / (2 pi R); R = sqrt(N l0^2 / pi)\n"
-		"R,realisation,surface_per_length,p_mech_R,energy_per_length\n", vc->name, vc->avg_window);
+		"R,realisation,surface_per_length,p_mech_R,energy_per_length\n",
+		vc->name, vc->avg_window);
 	for (int i = 0; i < nr; i++)
 		for (int k = 0; k < K; k++)
 			if (L[i][k].ok)

@@ -15,7 +15,7 @@
 
 struct meniscus {
 	struct fit_circle fc;
-	double apex, centre;       /* lowest (or highest) point of the circle; surface height at mid-gap */
+	double apex, centre; /* lowest (or highest) point of the circle; surface height at mid-gap */
 	int st;
 };
 
@@ -44,15 +44,15 @@ static void meniscus_fit(const struct data_snap *s, const double *type, const do
 		}
 	m->centre = nc ? yc / nc : NAN;
 	m->st = n >= 4 ? fit_circle(x, y, n, &m->fc) : FIT_EINPUT;
-	if (!m->st)  /* a wetting meniscus is concave up: its centre lies above the points */
+	if (!m->st) /* a wetting meniscus is concave up: its centre lies above the points */
 		m->apex = m->fc.yc > ym / n ? m->fc.yc - m->fc.r : m->fc.yc + m->fc.r;
 done:
 	free(x);
 	free(y);
 }
 
-int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir,
-			 struct vv_bench *b, struct vv_checks *ck, struct mpf_error *err)
+int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, const char *datadir, struct vv_bench *b,
+		     struct vv_checks *ck, struct mpf_error *err)
 {
 	const struct case_params *c = &vc->c;
 	double rho = c->mass / (c->l0 * c->l0), g = hypot(c->gravity[0], c->gravity[1]);
@@ -67,12 +67,16 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 		fclose(f);
 		return err->code;
 	}
-	fprintf(hist, "# %s: the circle fits of every snapshot of every realisation (the averages use those "
+	fprintf(hist,
+		"# %s: the circle fits of every snapshot of every realisation (the averages use those "
 		"of the last %g only);\n# h1_minus_h2 from the apices, centre_diff from the surface heights at mid-gap\n"
-		"run,t,h1_minus_h2,centre_diff,r1,r2,sigma\n", vc->name, vc->avg_window);
-	fprintf(f, "# %s: circle fits to the menisci (1: inner gap, 2: outer gap) in the snapshots of the last %g;\n"
+		"run,t,h1_minus_h2,centre_diff,r1,r2,sigma\n",
+		vc->name, vc->avg_window);
+	fprintf(f,
+		"# %s: circle fits to the menisci (1: inner gap, 2: outer gap) in the snapshots of the last %g;\n"
 		"# apex = lowest point of the circle, centre = surface height at mid-gap\n"
-		"run,t,h1,h2,r1,r2,xc1,yc1,xc2,yc2,h1_centre,h2_centre,sigma\n", vc->name, vc->avg_window);
+		"run,t,h1,h2,r1,r2,xc1,yc1,xc2,yc2,h1_centre,h2_centre,sigma\n",
+		vc->name, vc->avg_window);
 	for (int i = 0; i < nruns && !st; i++) {
 		struct vv_run *r = &runs[i];
 		b->run_sigma[i] = NAN;
@@ -105,8 +109,10 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 				    !(pts = vv_data_open(datadir, vc->data_name, "_surface.csv", err)))
 					st = err->code;
 				if (pts)
-					fprintf(pts, "# %s, %s, t = %g: the surface particles each circle was fitted to\n"
-						"gap,x,y\n", vc->name, r->variant, s.t);
+					fprintf(pts,
+						"# %s, %s, t = %g: the surface particles each circle was fitted to\n"
+						"gap,x,y\n",
+						vc->name, r->variant, s.t);
 				struct meniscus m1, m2;
 				meniscus_fit(&s, type, surf, vc->inner_gap, vc->wall_margin, c->l0, &m1, pts, 1);
 				meniscus_fit(&s, type, surf, vc->outer_gap, vc->wall_margin, c->l0, &m2, pts, 2);
@@ -117,8 +123,8 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 				int ok = !m1.st && !m2.st;
 				double h = ok ? m1.apex - m2.apex : NAN;
 				double sig = ok ? rho * g * h / (1.0 / m1.fc.r - 1.0 / m2.fc.r) : NAN;
-				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t, h, m1.centre - m2.centre,
-					ok ? m1.fc.r : NAN, ok ? m2.fc.r : NAN, sig);
+				fprintf(hist, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant, s.t, h,
+					m1.centre - m2.centre, ok ? m1.fc.r : NAN, ok ? m2.fc.r : NAN, sig);
 				if (ok && s.t >= 0.5 * r->t - 1e-9 && s.t <= r->t + 1e-9 && nr < 1024) {
 					tr[nr] = s.t;
 					hr[nr++] = h;
@@ -132,10 +138,11 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 						a2[m] = m2.fc.r;
 						hc[m++] = m1.centre - m2.centre;
 					}
-					fprintf(f, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", r->variant,
-						s.t, m1.apex, m2.apex, m1.st ? NAN : m1.fc.r, m2.st ? NAN : m2.fc.r,
-						m1.st ? NAN : m1.fc.xc, m1.st ? NAN : m1.fc.yc, m2.st ? NAN : m2.fc.xc,
-						m2.st ? NAN : m2.fc.yc, m1.centre, m2.centre, sig);
+					fprintf(f, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+						r->variant, s.t, m1.apex, m2.apex, m1.st ? NAN : m1.fc.r,
+						m2.st ? NAN : m2.fc.r, m1.st ? NAN : m1.fc.xc, m1.st ? NAN : m1.fc.yc,
+						m2.st ? NAN : m2.fc.xc, m2.st ? NAN : m2.fc.yc, m1.centre, m2.centre,
+						sig);
 				}
 			}
 			free(own);
@@ -199,13 +206,14 @@ int vv_judge_menisci(const struct vv_case *vc, struct vv_run *runs, int nruns, c
 	vv_put(b, "h_rate_second_half", vv_mean(rate, K, NULL));
 	vv_put(b, "avg_window", vc->avg_window);
 	vv_put_array(b, "h_rate_second_half_k", rate, K);
-	vv_put_text(b, "h_rate_note", "least-squares slope of h1 - h2 (apices) against t over the snapshots of "
+	vv_put_text(b, "h_rate_note",
+		    "least-squares slope of h1 - h2 (apices) against t over the snapshots of "
 		    "the second half of the run [m/s]; every snapshot's fit is in data/<name>_history.csv");
-	vv_put_text(b, "sigma_err_note", "per run: block-averaged se over the snapshots; over the realisations: "
+	vv_put_text(b, "sigma_err_note",
+		    "per run: block-averaged se over the snapshots; over the realisations: "
 		    "se = sqrt(max(sd^2, rms se^2) / K)");
 	snprintf(b->summary, sizeof b->summary,
 		 "h1-h2 %.3f, R1 %.3f, R2 %.3f (half gaps: sigma %.4f), drift %.3f, rate over the second half %.4f /s",
 		 d, R1, R2, rho * g * d / (1.0 / w1 - 1.0 / w2), vv_mean(drift, K, NULL), vv_mean(rate, K, NULL));
 	return MPF_OK;
 }
-

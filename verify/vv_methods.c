@@ -34,7 +34,7 @@
 #include "output.h"
 #include "vv.h"
 
-#define NF 29              /* fields of a row.csv line */
+#define NF       29 /* fields of a row.csv line */
 #define MAX_KEYS 512
 
 
@@ -45,8 +45,8 @@ const char vv_methods_header[] =
 	"theory_energy,err_theory,err_ref,dir";
 
 struct mrow {
-	char *line;          /* the fields, NUL-separated */
-	const char *f[NF];   /* f[0] .. f[28]: the 1-based fields 1 .. 29 */
+	char *line;        /* the fields, NUL-separated */
+	const char *f[NF]; /* f[0] .. f[28]: the 1-based fields 1 .. 29 */
 	double err, th_stress, th_stress_se, th_energy;
 	const char *err_text; /* sigma_err as written when not recomputed */
 };
@@ -110,7 +110,7 @@ static void theory_of(const char *out, const char *dir, int starts, struct th_ca
 	struct mpf_error err = { 0 };
 	case_defaults(&c);
 	if (access(path, F_OK) != 0)
-		return;   /* mpf refused the run's case: no folder to read (the row says so) */
+		return; /* mpf refused the run's case: no folder to read (the row says so) */
 	if (case_load(&c, path, NULL, 0, &err)) {
 		fprintf(stderr, "vv methods: no theory reference: %s\n", err.msg);
 		return;
@@ -118,8 +118,8 @@ static void theory_of(const char *out, const char *dir, int starts, struct th_ca
 	if (!strcmp(c.surface_model, "csf") || !strcmp(c.surface_model, "none"))
 		return;
 	char key[512];
-	snprintf(key, sizeof key, "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %d %d %d", c.surface_model,
-		 c.a, c.pair_strength, c.l0, c.re, c.res, c.kappa, c.table1_kappa, c.reading, c.ns0_self, c.ps_clip,
+	snprintf(key, sizeof key, "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %d %d %d", c.surface_model, c.a,
+		 c.pair_strength, c.l0, c.re, c.res, c.kappa, c.table1_kappa, c.reading, c.ns0_self, c.ps_clip,
 		 c.strain_clip, c.normalisation);
 	for (int i = 0; i < *ntc; i++)
 		if (!strcmp(tc[i].key, key)) {
@@ -241,7 +241,8 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 			}
 			if (k != NF || strchr(x->f[NF - 1], ',')) {
 				free(x->line);
-				st = mpf_fail(err, MPF_EINPUT, "%s:%d: %d fields, expected %d", g.gl_pathv[p], lineno, k, NF);
+				st = mpf_fail(err, MPF_EINPUT, "%s:%d: %d fields, expected %d", g.gl_pathv[p], lineno,
+					      k, NF);
 				break;
 			}
 			n++;
@@ -304,7 +305,8 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 	/* 3. the theory reference of each run's case */
 	if (starts >= 2)
 		for (size_t i = 0; i < n; i++)
-			theory_of(out, r[i].f[28], starts, tc, &ntc, &r[i].th_stress, &r[i].th_stress_se, &r[i].th_energy);
+			theory_of(out, r[i].f[28], starts, tc, &ntc, &r[i].th_stress, &r[i].th_stress_se,
+				  &r[i].th_energy);
 	/* 4. the table */
 	char path[4200];
 	snprintf(path, sizeof path, "%s/methods.csv", out);

@@ -17,7 +17,7 @@
 
 struct osc {
 	struct fit_damped fd;
-	double sigma, err, g;   /* g: statistical inefficiency of the residuals */
+	double sigma, err, g; /* g: statistical inefficiency of the residuals */
 	int st;
 };
 
@@ -26,8 +26,8 @@ static double osc_eval(const struct fit_damped *f, double t)
 	return f->c + f->A * exp(-f->gamma * t) * cos(f->omega * t + f->phi);
 }
 
-static void osc_fit(const double *t, const double *y, size_t n, double t0, double t1, double rho,
-		    double R, struct osc *o)
+static void osc_fit(const double *t, const double *y, size_t n, double t0, double t1, double rho, double R,
+		    struct osc *o)
 {
 	size_t i0, i1;
 	vv_window(t, n, t0, t1, &i0, &i1);
@@ -44,8 +44,8 @@ static void osc_fit(const double *t, const double *y, size_t n, double t0, doubl
 		free(res);
 	}
 	double k = sqrt(o->g);
-	vv_sigma_oscillation(rho, R, o->fd.omega, k * o->fd.err_omega, o->fd.gamma, k * o->fd.err_gamma,
-			     &o->sigma, &o->err);
+	vv_sigma_oscillation(rho, R, o->fd.omega, k * o->fd.err_omega, o->fd.gamma, k * o->fd.err_gamma, &o->sigma,
+			     &o->err);
 }
 
 int vv_oscillation_fit(const double *t, const double *y, size_t n, double t0, double t1, double rho, double R,
@@ -108,14 +108,16 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 				data_series_free(&s);
 				return err->code;
 			}
-			fprintf(f, "# %s, realisation %s: x radius (2 sqrt<(x - xc)^2>, and the half extent) and\n"
+			fprintf(f,
+				"# %s, realisation %s: x radius (2 sqrt<(x - xc)^2>, and the half extent) and\n"
 				"# the damped-sinusoid fits over [%g, %g] (nan outside)\nt,rx,rx_edge,fit_rx,fit_rx_edge\n",
 				vc->name, r->variant, vc->fit_t0, vc->fit_t1);
 			for (size_t k = 0; k < s.n; k++) {
 				double t = col[0][k];
 				int in = t >= vc->fit_t0 - 1e-9 && t <= vc->fit_t1 + 1e-9;
 				fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.9g\n", t, col[1][k], col[2][k],
-					in && !o.st ? osc_eval(&o.fd, t) : NAN, in && !oe.st ? osc_eval(&oe.fd, t) : NAN);
+					in && !o.st ? osc_eval(&o.fd, t) : NAN,
+					in && !oe.st ? osc_eval(&oe.fd, t) : NAN);
 			}
 			fclose(f);
 			wrote = 1;
@@ -153,7 +155,7 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 	vv_put_text(b, "sigma_err_note",
 		    "per realisation: fit errors of omega and gamma propagated, inflated by sqrt(g) of the fit "
 		    "residuals; mean over realisations with se = sqrt(max(sd^2, rms err^2) / K)");
-	if (notes[0])  /* sigma then rests on fewer realisations */
+	if (notes[0]) /* sigma then rests on fewer realisations */
 		vv_put_text(b, "caveat", "%s", notes);
 	snprintf(b->summary, sizeof b->summary,
 		 "period %.4f +- %.4f, gamma %.3f (nu %.2g), rx_edge sigma %.4f, Es/(2 pi R) %.4f -> %.4f", P,

@@ -33,7 +33,7 @@ int vv_peer_flags(const struct vv_case *vc, const struct data_snap *s, const dou
 	struct particles P;
 	struct nlist nl;
 	nlist_init(&nl);
-	size_t *at = malloc((s->n ? s->n : 1) * sizeof *at);   /* particle index -> point */
+	size_t *at = malloc((s->n ? s->n : 1) * sizeof *at); /* particle index -> point */
 	int st = particles_alloc(&P, s->n ? s->n : 1);
 	if (st || !at) {
 		free(at);
@@ -92,8 +92,10 @@ static int snap_row(const struct vv_case *vc, const char *path, int pressure, FI
 		goto done;
 	}
 	if (!type) {
-		st = mpf_fail(err, MPF_EIO, "%s: no field 'type' (SCALARS type: %d the benchmark's fluid, %d wall, "
-			      "%d another fluid; %s)", path, VV_PEER_FLUID, VV_PEER_WALL, VV_PEER_OTHER, FOREIGN_DOC);
+		st = mpf_fail(err, MPF_EIO,
+			      "%s: no field 'type' (SCALARS type: %d the benchmark's fluid, %d wall, "
+			      "%d another fluid; %s)",
+			      path, VV_PEER_FLUID, VV_PEER_WALL, VV_PEER_OTHER, FOREIGN_DOC);
 		goto done;
 	}
 	if (pressure && !p) {
@@ -103,9 +105,10 @@ static int snap_row(const struct vv_case *vc, const char *path, int pressure, FI
 	}
 	for (size_t i = 0; i < s.n; i++) {
 		if (type[i] != VV_PEER_FLUID && type[i] != VV_PEER_WALL && type[i] != VV_PEER_OTHER) {
-			st = mpf_fail(err, MPF_EIO, "%s: point %zu has type %g: expected %d (fluid), %d (wall) or %d "
-				      "(another fluid) (%s)", path, i, type[i], VV_PEER_FLUID, VV_PEER_WALL,
-				      VV_PEER_OTHER, FOREIGN_DOC);
+			st = mpf_fail(err, MPF_EIO,
+				      "%s: point %zu has type %g: expected %d (fluid), %d (wall) or %d "
+				      "(another fluid) (%s)",
+				      path, i, type[i], VV_PEER_FLUID, VV_PEER_WALL, VV_PEER_OTHER, FOREIGN_DOC);
 			goto done;
 		}
 		nf += type[i] == VV_PEER_FLUID;
@@ -174,12 +177,16 @@ int vv_peer_derive(const struct vv_case *vc, struct vv_run *r, struct mpf_error 
 	if (r->found && suite_run(r))
 		return MPF_OK;
 	if (!r->found)
-		return mpf_fail(err, MPF_EIO, "%s/run.json: missing: a run brings run.json with its status and the "
-				"time it reached, t (%s)", r->dir, FOREIGN_DOC);
+		return mpf_fail(err, MPF_EIO,
+				"%s/run.json: missing: a run brings run.json with its status and the "
+				"time it reached, t (%s)",
+				r->dir, FOREIGN_DOC);
 	int pressure = !strcmp(vc->method, "laplace");
 	if (strcmp(vc->method, "oscillation") && strcmp(vc->method, "menisci") && !pressure)
-		return mpf_fail(err, MPF_EINPUT, "%s: method %s: not judged on another code's runs (oscillation, "
-				"laplace and menisci are; %s)", vc->path, vc->method, FOREIGN_DOC);
+		return mpf_fail(err, MPF_EINPUT,
+				"%s: method %s: not judged on another code's runs (oscillation, "
+				"laplace and menisci are; %s)",
+				vc->path, vc->method, FOREIGN_DOC);
 	char **paths;
 	size_t np;
 	int st = data_snap_list(r->dir, &paths, &np, err);
@@ -204,8 +211,8 @@ int vv_peer_derive(const struct vv_case *vc, struct vv_run *r, struct mpf_error 
 		size_t nf = 0, n = 0;
 		st = snap_row(vc, paths[k], pressure, o.f, &t, &nf, &n, err);
 		if (!st && !(t > last))
-			st = mpf_fail(err, MPF_EIO, "%s: t = %g does not follow the previous snapshot's %g", paths[k], t,
-				      last);
+			st = mpf_fail(err, MPF_EIO, "%s: t = %g does not follow the previous snapshot's %g", paths[k],
+				      t, last);
 		if (!st && k == 0) {
 			r->fluid = (long)nf;
 			r->particles = (long)n;

@@ -36,8 +36,10 @@ int vv_plan_costs_write(const char *path, const char *subset, const struct vv_pl
 	if (st)
 		return st;
 	/* particle-steps are whole numbers (fluid particles x steps): written exactly */
-	fprintf(o.f, "# vv plan (subset %s): the runs and their expected cost in particle-steps, for vv progress\n"
-		"run,target,stamp,particle_steps\n", subset);
+	fprintf(o.f,
+		"# vv plan (subset %s): the runs and their expected cost in particle-steps, for vv progress\n"
+		"run,target,stamp,particle_steps\n",
+		subset);
 	for (int i = 0; i < n; i++)
 		fprintf(o.f, "%s,%s,%s,%.17g\n", rows[i].run, rows[i].target, rows[i].stamp, rows[i].cost);
 	return output_commit(&o, err);
@@ -153,7 +155,7 @@ int vv_progress_read(const char *state, struct vv_progress *p, struct mpf_error 
 	int started = 0;
 	for (size_t i = 0; i < t.n; i++) {
 		const char *e = data_text_get(&t, i, ev);
-		if (!strcmp(e, "start")) {   /* a later start begins the count again */
+		if (!strcmp(e, "start")) { /* a later start begins the count again */
 			memset(p, 0, sizeof *p);
 			p->t0 = (long)data_text_num(&t, i, tm);
 			p->runs = (long)data_text_num(&t, i, nr);
@@ -170,8 +172,7 @@ int vv_progress_read(const char *state, struct vv_progress *p, struct mpf_error 
 	return MPF_OK;
 }
 
-int vv_progress_done(const char *costs, const char *state, const char *run, long now, FILE *out,
-		     struct mpf_error *err)
+int vv_progress_done(const char *costs, const char *state, const char *run, long now, FILE *out, struct mpf_error *err)
 {
 	struct costs c;
 	int st = costs_read(costs, &c, err);
@@ -210,7 +211,7 @@ int vv_progress_main(int argc, char **argv)
 	if (!strcmp(argv[2], "start"))
 		st = vv_progress_start(argv[3], argv[4], argv + 5, argc - 5, now, stdout, &err);
 	else if (stat(argv[4], &s))
-		return 0;   /* no state: the run was made outside make verify */
+		return 0; /* no state: the run was made outside make verify */
 	else
 		st = vv_progress_done(argv[3], argv[4], argv[5], now, stdout, &err);
 	/* a progress line that cannot be made must not fail the run it reports */

@@ -81,7 +81,7 @@ void vv_paper_match(struct json_object *j, const struct vv_bench *b, const struc
 {
 	double ps = vv_table_num(paper, b->name, "sigma");
 	if (!isfinite(ps))
-		return;   /* a benchmark the paper does not have (the film) */
+		return; /* a benchmark the paper does not have (the film) */
 	data_json_add_num(j, "sigma_over_paper", ps != 0 ? b->sigma / ps : NAN);
 	struct json_object *m = json_object_new_object();
 	if (strcmp(b->method, "oscillation") == 0)
@@ -109,8 +109,8 @@ static void write_bench(struct json_object *o, const struct vv_bench *b, const s
 	/* the realisations' scatter against their within-run errors */
 	data_json_add_num(j, "scatter_chi2", b->scatter_chi2);
 	data_json_add_num(j, "scatter_dof", b->scatter_dof);
-	data_json_add_num(j, "scatter_ratio", b->scatter_dof > 0 && b->scatter_chi2 >= 0
-						      ? sqrt(b->scatter_chi2 / b->scatter_dof) : NAN);
+	data_json_add_num(j, "scatter_ratio",
+			  b->scatter_dof > 0 && b->scatter_chi2 >= 0 ? sqrt(b->scatter_chi2 / b->scatter_dof) : NAN);
 	for (int e = 0; e < paper->n; e++)
 		if (strcmp(paper->sec[e], b->name) == 0) {
 			char key[96];
@@ -118,8 +118,9 @@ static void write_bench(struct json_object *o, const struct vv_bench *b, const s
 			data_json_add_num(j, key, atof(paper->val[e]));
 			/* the period the paper's sigma implies by Eq. (12) for this drop */
 			if (strcmp(paper->key[e], "sigma") == 0 && strcmp(b->method, "oscillation") == 0)
-				data_json_add_num(j, "paper_period", vv_eq12_period(atof(paper->val[e]),
-						  item_num(b, "density"), item_num(b, "radius_equivalent")));
+				data_json_add_num(j, "paper_period",
+						  vv_eq12_period(atof(paper->val[e]), item_num(b, "density"),
+								 item_num(b, "radius_equivalent")));
 		}
 	for (size_t i = 0; i < b->nit; i++) {
 		const struct vv_item *it = &b->it[i];
@@ -147,10 +148,10 @@ static struct json_object *gate_test(struct json_object *gj, const char *name, i
 	return o;
 }
 
-int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS],
-			 const int *nruns, const struct vv_bench *b, const struct vv_checks *ck,
-			 const struct vv_gate *g, const struct vv_theory *th, const struct vv_table *paper,
-			 const struct vv_table *gate, struct mpf_error *err)
+int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run (*runs)[VV_MAX_RUNS], const int *nruns,
+		     const struct vv_bench *b, const struct vv_checks *ck, const struct vv_gate *g,
+		     const struct vv_theory *th, const struct vv_table *paper, const struct vv_table *gate,
+		     struct mpf_error *err)
 {
 	struct json_object *top = json_object_new_object(), *o, *x;
 	data_json_add_str(top, "subset", vc[0].subset);
@@ -208,7 +209,7 @@ int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run
 		data_json_add_num(y, "tolerance", l->tol);
 		data_json_add_num(y, "se_recorded", l->se_rec);
 		data_json_add_num(y, "se_new", l->se_new);
-		data_json_add_num(y, "dof", l->nu);   /* null: infinite */
+		data_json_add_num(y, "dof", l->nu); /* null: infinite */
 		data_json_add_num(y, "k", l->k);
 		data_json_add(x, NULL, y);
 	}
@@ -272,8 +273,9 @@ int vv_write_results(const char *path, struct vv_case *vc, int nc, struct vv_run
 	data_json_add_bool(o, "pass", g->reproduction_pass);
 	data_json_add_bool(o, "enforced", g->reproduction_enforced);
 	data_json_add_str(o, "verdict", g->verdict);
-	data_json_add_nums(o, "band", (double[]){ vv_table_num(paper, "band", "sigma_min"),
-						 vv_table_num(paper, "band", "sigma_max") }, 2);
+	data_json_add_nums(
+		o, "band",
+		(double[]){ vv_table_num(paper, "band", "sigma_min"), vv_table_num(paper, "band", "sigma_max") }, 2);
 	data_json_add_num(o, "max_over_min_limit", vv_table_num(paper, "band", "max_over_min"));
 	data_json_add_num(o, "ratio", g->reproduction_ratio);
 	data_json_add_bool(o, "ratio_pass", g->ratio_pass);

@@ -94,8 +94,8 @@ int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_e
 	const struct case_params *c = &dc.c;
 	double l0 = c->l0, Lx = c->periodic_x[1] - c->periodic_x[0], M = run.fluid * c->mass;
 	struct data_series s;
-	const char *names[] = { "t", "ekin", "es", "ep", "etotal", "dmin", "px", "py", "xc", "yc", "rx", "ry",
-				"pixx", "piyy", "pm_int", "p_int" };
+	const char *names[] = { "t",  "ekin", "es", "ep", "etotal", "dmin", "px",     "py",
+				"xc", "yc",   "rx", "ry", "pixx",   "piyy", "pm_int", "p_int" };
 	enum { T, EK, ES, EP, ET, DMIN, PX, PY, XC, YC, RX, RY, PIXX, PIYY, PM, P6, NCOL };
 	const double *col[NCOL];
 	if ((st = vv_series_read(dir, &s, names, col, NCOL, 0, err)))
@@ -105,8 +105,9 @@ int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_e
 	const char *cause = strcmp(run.status, "ok") ? run_cause(run.message) : failed ? "short" : "none";
 	double t_fail = failed ? run.t : NAN;
 	double perim = Lx > 0 ? 2 * Lx : 2 * M_PI * sqrt(run.fluid * l0 * l0 / M_PI);
-	double eref = !n ? NAN : o->esigma > 0 ? col[EK][0] + o->esigma * perim
-					     : fabs(col[EK][0] + col[ES][0] + col[EP][0]);
+	double eref = !n              ? NAN
+		      : o->esigma > 0 ? col[EK][0] + o->esigma * perim
+				      : fabs(col[EK][0] + col[ES][0] + col[EP][0]);
 	double rise = 0, dmin = INFINITY, drift = 0, dev = 0, area = INFINITY;
 	double a0 = n ? col[RX][0] * col[RX][0] + col[RY][0] * col[RY][0] : NAN;
 	for (size_t i = 0; i < n; i++) {
@@ -172,7 +173,8 @@ int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_e
 					   &sigma_err, &per);
 		} else if (strcmp(o->measure, "none")) {
 			data_series_free(&s);
-			return mpf_fail(err, MPF_EINPUT, "unknown measure '%s' (film, laplace, period, none)", o->measure);
+			return mpf_fail(err, MPF_EINPUT, "unknown measure '%s' (film, laplace, period, none)",
+					o->measure);
 		}
 	}
 	data_series_free(&s);

@@ -48,7 +48,7 @@ static double as_written(const char *fmt, double v)
 /* one run's mean pressure over one window, at its radius */
 struct point {
 	double R, p;
-	char line[64];   /* "R p" to six digits: the order of runs of one radius */
+	char line[64]; /* "R p" to six digits: the order of runs of one radius */
 };
 struct points {
 	struct point *p;
@@ -182,7 +182,7 @@ static int protocol_stat(const char *dir, double *t1, double *mean, double *se, 
 	*mean = vv_mean(y, (int)k, NULL);
 	double q = 0;
 	for (size_t b = 0, i = 0; b < NBLOCKS; b++) {
-		size_t i_end = i;   /* block b: the samples i with floor(i NBLOCKS / k) = b */
+		size_t i_end = i; /* block b: the samples i with floor(i NBLOCKS / k) = b */
 		while (i_end < k && i_end * NBLOCKS / k == b)
 			i_end++;
 		double bm = vv_mean(y + i, (int)(i_end - i), NULL) - *mean;
@@ -198,7 +198,8 @@ static int protocol_stat(const char *dir, double *t1, double *mean, double *se, 
 int vv_protocol(const char *out, const char *longdir, const char *const *dirs, int ndirs, FILE *summary,
 		struct mpf_error *err)
 {
-	double *p = malloc(((size_t)ndirs + 1) * sizeof *p), t1 = NAN, m = NAN, se = NAN, drift = NAN, L = NAN, Ls = NAN, Lt = NAN;
+	double *p = malloc(((size_t)ndirs + 1) * sizeof *p), t1 = NAN, m = NAN, se = NAN, drift = NAN, L = NAN,
+	       Ls = NAN, Lt = NAN;
 	if (!p)
 		return mpf_fail(err, MPF_ENOMEM, "out of memory");
 	char path[1200];
@@ -235,8 +236,9 @@ int vv_protocol(const char *out, const char *longdir, const char *const *dirs, i
 		if (!f)
 			st = mpf_fail(err, MPF_ENOMEM, "out of memory");
 		else {
-			fprintf(f, "protocol (%d runs): p_mech %.4f, sd %.4f; long run without it (t = %g): %.4f +- %.4f; "
-				   "difference %.4f = %.1f combined sd\n",
+			fprintf(f,
+				"protocol (%d runs): p_mech %.4f, sd %.4f; long run without it (t = %g): %.4f +- %.4f; "
+				"difference %.4f = %.1f combined sd\n",
 				ndirs, pm, sd, Lt, L, Ls, L - pm, (L - pm) / sqrt(sd * sd + sd * sd / ndirs + Ls * Ls));
 			fclose(f);
 			snprintf(path, sizeof path, "%s/protocol.txt", out);
@@ -261,7 +263,8 @@ int vv_settling_main(int argc, char **argv)
 	struct mpf_error err = { 0 };
 	const char *const *dirs = (const char *const *)argv + (protocol ? 4 : 3);
 	int n = argc - (protocol ? 4 : 3);
-	if (protocol ? vv_protocol(argv[2], argv[3], dirs, n, stdout, &err) : vv_settling(argv[2], dirs, n, stdout, &err)) {
+	if (protocol ? vv_protocol(argv[2], argv[3], dirs, n, stdout, &err)
+		     : vv_settling(argv[2], dirs, n, stdout, &err)) {
 		fprintf(stderr, "vv %s: %s\n", argv[1], err.msg);
 		return 2;
 	}

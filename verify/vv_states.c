@@ -28,8 +28,8 @@
 
 /* The run folders DIR/PATTERN (in the glob's order) that hold every one of the files
    named (NULL-ended): g keeps the names, *dirs (malloc'd) points at those kept. */
-static int run_dirs(const char *dir, const char *pattern, const char *const *need, glob_t *g, char ***dirs,
-		    size_t *n, struct mpf_error *err)
+static int run_dirs(const char *dir, const char *pattern, const char *const *need, glob_t *g, char ***dirs, size_t *n,
+		    struct mpf_error *err)
 {
 	char pat[1200];
 	snprintf(pat, sizeof pat, "%s/%s", dir, pattern);
@@ -139,7 +139,7 @@ static int film_row(const char *dir, FILE *f, struct mpf_error *err)
 	data_series_free(&s);
 	const char *b = base(dir), *us = strstr(b, "_s");
 	for (const char *p = us; p; p = strstr(p + 1, "_s"))
-		us = p;   /* the protocol is the name up to its last "_s", the seed after it */
+		us = p; /* the protocol is the name up to its last "_s", the seed after it */
 	fprintf(f, "%.*s,%s", (int)(us - b), b, us + 2);
 	cell(f, ",", t_end, 1);
 	cell(f, ",", s25, ok25);
@@ -216,14 +216,16 @@ static char *summary_line(const struct data_text *t, int film, const char *k, co
 	if (!f)
 		return NULL;
 	if (film) {
-		fprintf(f, "%s (%d runs): stress over the last 1.0 %.4f, sd %.4f, se %.4f; energy %.5f, sd %.5f; faces:", k,
-			n, m, sd, sd / sqrt(n), e, sde);
+		fprintf(f,
+			"%s (%d runs): stress over the last 1.0 %.4f, sd %.4f, se %.4f; energy %.5f, sd %.5f; faces:",
+			k, n, m, sd, sd / sqrt(n), e, sde);
 		int ft = data_text_col(t, "surface_top"), fb = data_text_col(t, "surface_bottom");
 		for (size_t j = 0; j < nfc; j++) {
 			int c = 0;
 			for (size_t r = 0; r < t->n; r++)
 				if (!strcmp(data_text_get(t, r, key), k))
-					c += !strcmp(data_text_get(t, r, ft), fc[j]) + !strcmp(data_text_get(t, r, fb), fc[j]);
+					c += !strcmp(data_text_get(t, r, ft), fc[j]) +
+					     !strcmp(data_text_get(t, r, fb), fc[j]);
 			if (c)
 				fprintf(f, " %d with %s surface particles", c, fc[j]);
 		}
@@ -270,7 +272,7 @@ static int summarise(const char *path, const char *txt, int film, FILE *out, str
 		goto done;
 	}
 	ng = distinct(&t, data_text_col(&t, film ? "protocol" : "n_surf"), keys);
-	if (film) {   /* the faces' surface counts, in increasing count */
+	if (film) { /* the faces' surface counts, in increasing count */
 		nfc = distinct(&t, data_text_col(&t, "surface_top"), fc);
 		const char **more = fc + nfc;
 		size_t nb = distinct(&t, data_text_col(&t, "surface_bottom"), more);
@@ -325,7 +327,8 @@ int vv_states(const char *dir, int film, FILE *summary, size_t *nruns, struct mp
 	if (!(st = output_open(&o, path, err))) {
 		fputs(film ? "protocol,seed,t_end,stress_1.5_2.5,energy_1.5_2.5,stress_last1,energy_last1,"
 			     "surface_top,surface_bottom\n"
-			   : "run,n_surf,surface_per_length,p_mech_R,energy_per_length\n", o.f);
+			   : "run,n_surf,surface_per_length,p_mech_R,energy_per_length\n",
+		      o.f);
 		for (size_t i = 0; i < n && !st; i++)
 			st = film ? film_row(dirs[i], o.f, err) : drop_row(dirs[i], o.f, err);
 		if (st)

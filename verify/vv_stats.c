@@ -13,8 +13,8 @@
 #include "fit.h"
 #include "vv.h"
 
-int vv_series_read(const char *dir, struct data_series *s, const char *const *names, const double **cols,
-		   int ncols, size_t min_rows, struct mpf_error *err)
+int vv_series_read(const char *dir, struct data_series *s, const char *const *names, const double **cols, int ncols,
+		   size_t min_rows, struct mpf_error *err)
 {
 	char path[700];
 	snprintf(path, sizeof path, "%s/series.csv", dir);
@@ -31,8 +31,8 @@ int vv_series_read(const char *dir, struct data_series *s, const char *const *na
 	return st;
 }
 
-int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names,
-		   const double **cols, int ncols, struct mpf_error *err)
+int vv_series_cols(const struct vv_run *r, struct data_series *s, const char *const *names, const double **cols,
+		   int ncols, struct mpf_error *err)
 {
 	return vv_series_read(r->dir, s, names, cols, ncols, 2, err);
 }
@@ -166,22 +166,26 @@ void vv_equilibrium_report(const struct vv_case *vc, struct vv_bench *b, struct 
 	char nm[96];
 	snprintf(nm, sizeof nm, "%s.equilibrium", vc->name);
 	if (vc->c.end_watch)
-		vv_put_text(b, "equilibrium_rule", "|drift of %s| <= max(%g sqrt(12) se, %g |mean|) over a window of %g, "
+		vv_put_text(b, "equilibrium_rule",
+			    "|drift of %s| <= max(%g sqrt(12) se, %g |mean|) over a window of %g, "
 			    "first on the trailing window from t = %g on, then over the averaging window after it, "
 			    "where each run ends (at t_end = %g at the latest: not settled)",
 			    what, VV_DRIFT_SE, VV_DRIFT_REL, vc->c.end_window, vc->c.settle_until + vc->c.end_window,
 			    vc->t_end);
 	else
-		vv_put_text(b, "equilibrium_rule", "over the last %g of each run, |drift of %s| <= max(%g sqrt(12) se, %g |mean|)",
+		vv_put_text(b, "equilibrium_rule",
+			    "over the last %g of each run, |drift of %s| <= max(%g sqrt(12) se, %g |mean|)",
 			    vc->avg_window, what, VV_DRIFT_SE, VV_DRIFT_REL);
-	struct vv_check *c = vv_check_add(ck, nm, nbad, 0, 0, 1, "%s whose %s drifted over the last %g beyond max(%g "
-					  "sqrt(12) se, %g |mean|): %d of %d", units, what, vc->avg_window, VV_DRIFT_SE,
-					  VV_DRIFT_REL, nbad, n);
+	struct vv_check *c = vv_check_add(ck, nm, nbad, 0, 0, 1,
+					  "%s whose %s drifted over the last %g beyond max(%g "
+					  "sqrt(12) se, %g |mean|): %d of %d",
+					  units, what, vc->avg_window, VV_DRIFT_SE, VV_DRIFT_REL, nbad, n);
 	if (c)
 		c->count = 1;
 	if (nbad)
-		vv_put_text(b, "caveat", "%d of %d %s did not meet the equilibrium rule (the drift of %s over the last %g)",
-			    nbad, n, units, what, vc->avg_window);
+		vv_put_text(b, "caveat",
+			    "%d of %d %s did not meet the equilibrium rule (the drift of %s over the last %g)", nbad, n,
+			    units, what, vc->avg_window);
 }
 
 double vv_mean_dof(const struct vv_mean *m)

@@ -25,7 +25,7 @@ int vv_study_close(double a, double b)
 }
 
 /* models in the paper's order first (the many-body model, then its comparisons) */
-static const char *const KNOWN[] = {"manybody", "pairwise", "tm", "csf"};
+static const char *const KNOWN[] = { "manybody", "pairwise", "tm", "csf" };
 
 static double cell(const struct data_text *t, size_t i, const char *name)
 {
@@ -98,7 +98,7 @@ int vv_study_load(struct vv_study *st, const char *dir, const char *table, struc
 	/* the target: calibration.csv's, else the many-body film's sigma in methods.csv */
 	st->target = st->target_err = NAN;
 	snprintf(p, sizeof p, "%s/calibration.csv", dir);
-	struct mpf_error e2 = {0};
+	struct mpf_error e2 = { 0 };
 	FILE *probe = fopen(p, "r");
 	if (probe) {
 		fclose(probe);
@@ -116,7 +116,7 @@ int vv_study_load(struct vv_study *st, const char *dir, const char *table, struc
 			st->target = st->r[i].sigma, st->target_err = st->r[i].sigma_err;
 	/* Table 1; without it the numbers that need it are NaN (n/a in the report) */
 	struct data_case tc;
-	struct mpf_error e3 = {0};
+	struct mpf_error e3 = { 0 };
 	int have_table = table && data_case_read(table, &tc, &e3) == 0;
 	if (table && !have_table)
 		fprintf(stderr, "vv study: %s\n", e3.msg);
@@ -139,8 +139,8 @@ void vv_study_free(struct vv_study *st)
 }
 
 /* The rows of one experiment (scene, model NULL: any), in file order. */
-size_t vv_study_pick(const struct vv_study *st, const char *exp, const char *scene, const char *model,
-		     size_t *out, size_t cap)
+size_t vv_study_pick(const struct vv_study *st, const char *exp, const char *scene, const char *model, size_t *out,
+		     size_t cap)
 {
 	size_t k = 0;
 	for (size_t i = 0; i < st->n && k < cap; i++) {
@@ -175,7 +175,7 @@ void vv_study_sort(const struct vv_study *st, size_t *v, size_t n, size_t offset
 		w[i] = v[i];
 	}
 	sort_key = key;
-	qsort(ix, n, sizeof *ix, by_key);   /* ties keep no particular order: keys differ here */
+	qsort(ix, n, sizeof *ix, by_key); /* ties keep no particular order: keys differ here */
 	for (size_t i = 0; i < n; i++)
 		v[i] = w[ix[i]];
 	free(key), free(ix), free(w);
@@ -205,7 +205,7 @@ int vv_study_series(const struct vv_study *st, size_t row, struct data_series *s
 		return -1;
 	char p[2200];
 	snprintf(p, sizeof p, "%s/%s/series.csv", st->dir, d);
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (data_table_read(p, s, &err)) {
 		fprintf(stderr, "vv study: %s\n", err.msg);
 		return -1;
@@ -285,7 +285,7 @@ struct line {
    then from the residuals, none from two points). */
 static struct line line_fit(const double *x, const double *y, const double *e, size_t n)
 {
-	struct line L = {NAN, NAN, NAN, NAN, (int)n};
+	struct line L = { NAN, NAN, NAN, NAN, (int)n };
 	if (n < 2)
 		return L;
 	double w[64];
@@ -330,7 +330,7 @@ void vv_study_bulk(const struct vv_study *st, struct json_object *o)
 	}
 	data_json_add_nums(o, "radii", radii, (size_t)nr);
 	double amin[VV_STUDY_MAXG];
-	struct json_object *entry[VV_STUDY_MAXG] = {NULL};
+	struct json_object *entry[VV_STUDY_MAXG] = { NULL };
 	struct json_object *models = data_json_add_array(o, "models");
 	for (int m = 0; m < st->nmodel; m++) {
 		size_t u[64], nu = 0;
@@ -350,16 +350,16 @@ void vv_study_bulk(const struct vv_study *st, struct json_object *o)
 		for (size_t i = 0; i < nu; i++) {
 			const struct vv_study_run *r = &st->r[u[i]];
 			nf += !r->ok;
-			if (r->ran && isfinite(r->area_ratio))   /* a stopped run's area says little */
+			if (r->ran && isfinite(r->area_ratio)) /* a stopped run's area says little */
 				amin[m] = fmin(isfinite(amin[m]) ? amin[m] : INFINITY, r->area_ratio);
 			if (r->ran && isfinite(r->p_int) && r->R > 0) {
 				x[k] = 1 / r->R, y[k] = r->p_int, err[k] = r->p_int_err;
-				double p4[4] = {x[k], y[k], err[k], r->R};
+				double p4[4] = { x[k], y[k], err[k], r->R };
 				json_object_array_add(pts, data_json_nums(p4, 4));
 				k++;
 			}
 		}
-		struct line L = k ? line_fit(x, y, err, k) : (struct line){NAN, NAN, NAN, NAN, 0};
+		struct line L = k ? line_fit(x, y, err, k) : (struct line){ NAN, NAN, NAN, NAN, 0 };
 		L.n = (int)k;
 		data_json_add_num(e, "slope", L.slope);
 		data_json_add_num(e, "slope_err", L.slope_err);
@@ -372,7 +372,11 @@ void vv_study_bulk(const struct vv_study *st, struct json_object *o)
 		   have, above 2 marginal, else none */
 		double z = isfinite(L.icpt_err) && L.icpt_err > 0 ? fabs(L.icpt) / L.icpt_err : NAN;
 		data_json_add_num(e, "intercept_z", z);
-		data_json_add_str(e, "intercept_verdict", !isfinite(z) ? "" : z > 3 ? "bulk" : z > 2 ? "marginal" : "none");
+		data_json_add_str(e, "intercept_verdict",
+				  !isfinite(z) ? ""
+				  : z > 3      ? "bulk"
+				  : z > 2      ? "marginal"
+					       : "none");
 		/* P_int against the Laplace pressure of the target, per radius */
 		double ratio[16];
 		for (int q = 0; q < nr; q++) {
@@ -394,7 +398,7 @@ void vv_study_bulk(const struct vv_study *st, struct json_object *o)
 				data_json_add_num(e, "area_R", st->r[u[nu - 1]].R);
 				struct json_object *h = data_json_add_array(e, "area");
 				for (size_t i = 0; i < s.n; i++) {
-					double p2[2] = {t[i], (rx[i] * rx[i] + ry[i] * ry[i]) / a0};
+					double p2[2] = { t[i], (rx[i] * rx[i] + ry[i] * ry[i]) / a0 };
 					json_object_array_add(h, data_json_nums(p2, 2));
 				}
 			}
@@ -425,7 +429,7 @@ void vv_study_bulk(const struct vv_study *st, struct json_object *o)
 
 /* ------------------------------------------------------------------ momentum */
 
-static const char *const MOM_SCENE[2] = {"drop_osc", "drop_move"};
+static const char *const MOM_SCENE[2] = { "drop_osc", "drop_move" };
 
 void vv_study_momentum(const struct vv_study *st, struct json_object *o)
 {
@@ -439,7 +443,8 @@ void vv_study_momentum(const struct vv_study *st, struct json_object *o)
 		for (int s = 0; s < 2; s++) {
 			cellr[m][s] = -1;
 			for (size_t i = 0; i < nall && cellr[m][s] < 0; i++)
-				if (vv_study_is(st->r[v[i]].model, st->model[m]) && vv_study_is(st->r[v[i]].scene, MOM_SCENE[s]))
+				if (vv_study_is(st->r[v[i]].model, st->model[m]) &&
+				    vv_study_is(st->r[v[i]].scene, MOM_SCENE[s]))
 					cellr[m][s] = (long)v[i], any = 1;
 		}
 		if (!any)
@@ -464,7 +469,7 @@ void vv_study_momentum(const struct vv_study *st, struct json_object *o)
 					if (d > 0 && isfinite(d)) {
 						if (!h)
 							h = data_json_add_array(c, "drift");
-						double p2[2] = {t[i], d};
+						double p2[2] = { t[i], d };
 						json_object_array_add(h, data_json_nums(p2, 2));
 					}
 				}
@@ -499,7 +504,8 @@ void vv_study_momentum(const struct vv_study *st, struct json_object *o)
 		add_row(e, "com_furthest", chi >= 0 ? cellr[chi][s] : -1);
 		double a = hi >= 0 ? st->r[cellr[hi][s]].mom_drift : NAN;
 		double b = mb >= 0 ? st->r[cellr[mb][s]].mom_drift : NAN;
-		data_json_add_num(e, "orders_above_manybody", mb >= 0 && mb != hi && a > 0 && b > 0 ? log10(a / b) : NAN);
+		data_json_add_num(e, "orders_above_manybody",
+				  mb >= 0 && mb != hi && a > 0 && b > 0 ? log10(a / b) : NAN);
 	}
 	failed_rows(st, o, v, nall);
 }
@@ -513,7 +519,7 @@ int vv_study_write(const char *dir, const char *table, struct mpf_error *err)
 	snprintf(p, sizeof p, "%s/analysis.json", dir);
 	int s = vv_study_load(&st, dir, table, err);
 	if (s) {
-		remove(p);   /* an analysis of other rows must not outlive them */
+		remove(p); /* an analysis of other rows must not outlive them */
 		vv_study_free(&st);
 		return s;
 	}
@@ -556,7 +562,7 @@ int vv_study_main(int argc, char **argv)
 		fprintf(stderr, "vv study: which folder? (vv study OUT, OUT holding methods.csv)\n");
 		return 2;
 	}
-	struct mpf_error err = {0};
+	struct mpf_error err = { 0 };
 	if (vv_study_write(dir, table, &err)) {
 		fprintf(stderr, "vv study: %s\n", err.msg);
 		return 2;

@@ -12,17 +12,17 @@
 
 #include "data.h"
 
-#define VV_STUDY_MAXG 32      /* models, scenes, (model, integrator) groups */
-#define VV_STUDY_WITHIN 0.05  /* accurate enough: within 5 % of the converged sigma */
+#define VV_STUDY_MAXG   32   /* models, scenes, (model, integrator) groups */
+#define VV_STUDY_WITHIN 0.05 /* accurate enough: within 5 % of the converged sigma */
 
 struct vv_study_run {
 	const char *experiment, *scene, *model, *integrator, *status, *cause, *measure, *dir;
 	double l0, dt, res, R, t_fail, sigma, sigma_err, sigma_ref, wall_s, psteps;
-	double err_theory, err_ref;   /* vv methods: |sigma / theory_stress - 1|, |sigma / sigma_ref - 1| */
+	double err_theory, err_ref; /* vv methods: |sigma / theory_stress - 1|, |sigma / sigma_ref - 1| */
 	double dmin, nn_spread, energy_rise, mom_drift, com_dev, area_ratio, p_int, p_int_err;
-	double p_eq6;                 /* the interior's Eq. (6) pressure: the fluid's own (NaN if absent) */
+	double p_eq6; /* the interior's Eq. (6) pressure: the fluid's own (NaN if absent) */
 	int ok;
-	int ran;                      /* reached t_end: ok, or failed only after the fact (energy,
+	int ran; /* reached t_end: ok, or failed only after the fact (energy,
 					 clustering), so its measures exist and say how it failed */
 };
 
@@ -32,10 +32,10 @@ struct vv_study {
 	int have_cal, synthetic;
 	struct vv_study_run *r;
 	size_t n;
-	const char *model[VV_STUDY_MAXG];   /* the known models in their order, then the others */
+	const char *model[VV_STUDY_MAXG]; /* the known models in their order, then the others */
 	int nmodel;
-	double target, target_err;          /* the many-body film's sigma (calibration.csv) */
-	double rho, re, l0p, dtp, resp;     /* Table 1: density m / l0^2, r_e, the paper's setting */
+	double target, target_err;      /* the many-body film's sigma (calibration.csv) */
+	double rho, re, l0p, dtp, resp; /* Table 1: density m / l0^2, r_e, the paper's setting */
 };
 
 /* The rows of DIR/methods.csv, DIR/calibration.csv and Table 1 (table: its file). */
@@ -48,8 +48,8 @@ int vv_study_main(int argc, char **argv);
 /* what the analysis' sections share (vv_study.c) */
 int vv_study_is(const char *a, const char *b);
 int vv_study_close(double a, double b);
-size_t vv_study_pick(const struct vv_study *st, const char *exp, const char *scene, const char *model,
-		     size_t *out, size_t cap);
+size_t vv_study_pick(const struct vv_study *st, const char *exp, const char *scene, const char *model, size_t *out,
+		     size_t cap);
 void vv_study_sort(const struct vv_study *st, size_t *v, size_t n, size_t offset);
 #define VV_STUDY_SORT(st, v, n, field) vv_study_sort(st, v, n, offsetof(struct vv_study_run, field))
 int vv_study_scenes(const struct vv_study *st, const char *exp, const char **sc);

@@ -62,7 +62,7 @@ void vv_study_timestep(const struct vv_study *st, struct json_object *o)
 			if (r->ok)
 				pass = fmax(isfinite(pass) ? pass : -INFINITY, r->dt);
 			else if (!isfinite(fail))
-				fail = r->dt, frow = (long)v[i];   /* sorted: the first is the smallest */
+				fail = r->dt, frow = (long)v[i]; /* sorted: the first is the smallest */
 		}
 		data_json_add_num(e, "passed_largest", pass);
 		data_json_add_num(e, "failed_smallest", fail);
@@ -92,9 +92,10 @@ void vv_study_kernel(const struct vv_study *st, struct json_object *o)
 		struct json_object *e = json_object_new_object();
 		json_object_array_add(rows, e);
 		json_object_object_add(e, "row", row_num(v[i]));
-		data_json_add_str(e, "against_re", isfinite(st->re) && r->res < st->re    ? "<"
-						   : isfinite(st->re) && r->res == st->re ? "="
-											  : "");
+		data_json_add_str(e, "against_re",
+				  isfinite(st->re) && r->res < st->re    ? "<"
+				  : isfinite(st->re) && r->res == st->re ? "="
+									 : "");
 		if (vv_study_close(r->res, st->resp))
 			paper = (long)v[i];
 		if (isfinite(st->re) && r->res <= st->re) {
@@ -140,7 +141,7 @@ void vv_study_kernel(const struct vv_study *st, struct json_object *o)
 
 struct order {
 	double p_fit, p_fit_err, p_rich, s_inf;
-	int steps, monotone;       /* successive differences; all of one sign, shrinking towards l0 -> 0 */
+	int steps, monotone; /* successive differences; all of one sign, shrinking towards l0 -> 0 */
 };
 
 /* sigma(l0) converging: (a) p from the least-squares line of log|sigma - sigma_finest|
@@ -149,7 +150,7 @@ struct order {
    (s2 - s1)/(r^p - 1) (exact for sigma = s_inf + C l0^p). v sorted by l0, ok rows. */
 static struct order conv_order(const struct vv_study *st, const size_t *w, size_t n)
 {
-	struct order o = {NAN, NAN, NAN, NAN, 0, 0};
+	struct order o = { NAN, NAN, NAN, NAN, 0, 0 };
 	if (n < 3)
 		return o;
 	const struct vv_study_run *v[64];
@@ -214,7 +215,7 @@ void vv_study_resolution(const struct vv_study *st, struct json_object *o)
 				v[n++] = all[i];
 		}
 		data_json_add_nums(e, "us_per_particle_step", us, na);
-		vv_study_rows(e, "converging", v, n);   /* the ok rows, finest first */
+		vv_study_rows(e, "converging", v, n); /* the ok rows, finest first */
 		struct order ord = conv_order(st, v, n);
 		data_json_add_num(e, "order_fit", ord.p_fit);
 		data_json_add_num(e, "order_fit_err", ord.p_fit_err);
@@ -265,8 +266,8 @@ static void cheapest(const struct vv_study *st, struct json_object *o)
 			   the scene, not another model or drop that happens to land near its sigma */
 			int same_R = (!isfinite(r->R) && !isfinite(conv->R)) || vv_study_close(r->R, conv->R);
 			if (vv_study_is(r->scene, sc[s]) && vv_study_is(r->model, conv->model) && same_R && r->ok &&
-			    isfinite(r->sigma) && r->wall_s > 0 && fabs(r->sigma / conv->sigma - 1) <= VV_STUDY_WITHIN &&
-			    (!best || r->wall_s < best->wall_s))
+			    isfinite(r->sigma) && r->wall_s > 0 &&
+			    fabs(r->sigma / conv->sigma - 1) <= VV_STUDY_WITHIN && (!best || r->wall_s < best->wall_s))
 				best = r, bi = i;
 		}
 		struct json_object *e = json_object_new_object();
@@ -304,10 +305,16 @@ void vv_study_accuracy(const struct vv_study *st, struct json_object *o)
 			k++;
 		}
 		if (k == np)
-			pt[np++] = (struct point){i, 0, 0, 0, 0,
-						  vv_study_is(r->model, "manybody") && vv_study_close(r->l0, st->l0p) &&
-							  vv_study_close(r->dt, st->dtp) && vv_study_close(r->res, st->resp),
-						  0};
+			pt[np++] = (struct point){ i,
+						   0,
+						   0,
+						   0,
+						   0,
+						   vv_study_is(r->model, "manybody") &&
+							   vv_study_close(r->l0, st->l0p) &&
+							   vv_study_close(r->dt, st->dtp) &&
+							   vv_study_close(r->res, st->resp),
+						   0 };
 		pt[k].wall += r->wall_s;
 		pt[k].err += r->err_theory;
 		pt[k].nrun++;
@@ -348,7 +355,7 @@ void vv_study_accuracy(const struct vv_study *st, struct json_object *o)
 	int npos = 0;
 	for (size_t k = 0; k < np; k++)
 		npos += pt[k].err > 0;
-	json_object_object_add(o, "positive", json_object_new_int(npos));   /* points a log axis can show */
+	json_object_object_add(o, "positive", json_object_new_int(npos)); /* points a log axis can show */
 	json_object_object_add(o, "pareto", json_object_new_int(front));
 	/* the paper's setting on the front: 1, off it: 0, not among the points: -1 */
 	json_object_object_add(o, "paper_on_front", json_object_new_int(paper_on));

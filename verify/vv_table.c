@@ -12,7 +12,7 @@
 
 struct tctx {
 	struct vv_table *t;
-	const char *const *allowed;   /* "section.key" patterns (fnmatch), NULL: any */
+	const char *const *allowed; /* "section.key" patterns (fnmatch), NULL: any */
 	char msg[300];
 };
 
@@ -47,14 +47,27 @@ static int thandler(void *user, const char *sec, const char *key, const char *va
 int vv_table_load_text(struct vv_table *t, const char *text, const char *name, struct mpf_error *err)
 {
 	/* gate.ini has a fixed set of keys; paper.ini is a table of numbers by benchmark */
-	static const char *const gate_keys[] = { "regression.enforced", "regression.k_sd", "regression.rel_floor",
-						 "regression.alpha", "regression.max_rel",
-						 "consistency.enforced", "consistency.benchmarks", "consistency.max_over_min",
-						 "consistency.subsets", "consistency_energy.enforced",
-						 "consistency_energy.benchmarks", "consistency_energy.subsets",
-						 "theory.enforced", "theory.subsets", "theory.benchmarks", "theory.starts",
-						 "reproduction.enforced", "reproduction.benchmarks",
-						 "expected.full.*", "expected.ci.*", NULL };
+	static const char *const gate_keys[] = { "regression.enforced",
+						 "regression.k_sd",
+						 "regression.rel_floor",
+						 "regression.alpha",
+						 "regression.max_rel",
+						 "consistency.enforced",
+						 "consistency.benchmarks",
+						 "consistency.max_over_min",
+						 "consistency.subsets",
+						 "consistency_energy.enforced",
+						 "consistency_energy.benchmarks",
+						 "consistency_energy.subsets",
+						 "theory.enforced",
+						 "theory.subsets",
+						 "theory.benchmarks",
+						 "theory.starts",
+						 "reproduction.enforced",
+						 "reproduction.benchmarks",
+						 "expected.full.*",
+						 "expected.ci.*",
+						 NULL };
 	const char *base = strrchr(name, '/');
 	memset(t, 0, sizeof *t);
 	struct tctx x = { .t = t, .allowed = strcmp(base ? base + 1 : name, "gate.ini") ? NULL : gate_keys };

@@ -18,7 +18,8 @@ int vv_theory_compute(const struct case_params *c, const char *source, int start
 	t->energy = t->energy_se = t->stress = t->stress_se = t->frozen_energy = t->frozen_stress = NAN;
 	t->continuum = t->energy_nu = t->energy_sd = t->stress_sd = NAN;
 	if (starts < 2)
-		return mpf_fail(err, MPF_EINPUT, "theory: at least 2 starts are needed for an error (%d given)", starts);
+		return mpf_fail(err, MPF_EINPUT, "theory: at least 2 starts are needed for an error (%d given)",
+				starts);
 	struct theory_relax_opts o;
 	theory_relax_defaults(&o, THEORY_RELAX_FREE);
 	o.starts = starts;
