@@ -395,8 +395,7 @@ clean:
 #:   make -j2 study-error-bars   the CI subset for seeds 1 to 9, judged in three sets: about
 #:                         50 min beyond gate-ci's runs
 #:   make peers            another code judged: PySPH's oscillating drop (installs python3-pysph) beside
-#:                         the suite's drop of its size, judged into out/peers/: about 15 min on 2 idle cores
-#:                         (44 min measured with the machine shared)
+#:                         the suite's drop of its size, judged into out/peers/: 16 min on 2 idle cores
 #:   make format           clang-format (.clang-format) over the C sources, in place: seconds
 #:   make format-check     exit 1 where clang-format would change a C source: seconds
 #:   make clean            remove build/ and out/

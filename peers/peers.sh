@@ -27,7 +27,7 @@ omp=
 [ "$th" -gt 1 ] && omp=--openmp
 rm -rf "$P"
 mkdir -p "$P/runs/suite_drop"
-echo "peers: PySPH's $ex, scheme morris, t = 0 to $tf, $th thread(s) (about 11 min on two idle cores)"
+echo "peers: PySPH's $ex, scheme morris, t = 0 to $tf, $th thread(s) (about 14 min on two idle cores)"
 OMP_NUM_THREADS=$th "$py" "$ex" --scheme morris --tf "$tf" --pfreq "$pfreq" $omp -d "$P/pysph" > "$P/pysph.log" 2>&1 ||
 	{ tail -n 20 "$P/pysph.log" >&2; echo "peers: PySPH failed (log: $P/pysph.log)" >&2; exit 1; }
 grep -E "No of particles|Total|Run took" "$P/pysph.log" | sed 's/^/peers: PySPH: /'
