@@ -93,6 +93,19 @@ printf 'model,strength_lattice,sigma_trial,sigma_trial_err,strength,sigma,sigma_
 "$B/vv" settling "$T" "$T/none" > /dev/null && [ "$(cat "$T/settling.csv")" = "window_end,measure,sigma,intercept,R,P_in_R..." ] \
   && ok "vv settling: a folder without series.csv is left out" || no "vv settling none"
 
+# vv stats, the benchmark scripts' statistics: medians, per-round ratios, the radius at the
+# case's own l0 (0.02 here: a fixed Table 1 l0 gives half), the growth per decade and the
+# crossover of a two-row table (AMG 60 -> 30 against CHOLMOD 40 -> 50: the difference +20 -> -20, log-linear, N = 10^3.5)
+[ "$(printf '3\n1\n10\n2\n' | "$B/vv" stats median)" = 2.5 ] && [ "$(printf '3\n1\n2\n' | "$B/vv" stats median -)" = 2 ] \
+  && ok "vv stats median: odd and even counts" || no "vv stats median"
+printf '2\n9\n4\n' > "$T/a"; printf '1\n3\n1\n' > "$T/b"
+[ "$("$B/vv" stats ratio "$T/a" "$T/b")" = 3 ] && ok "vv stats ratio: the median of the per-line ratios" || no "vv stats ratio"
+printf '%s\nl0 = 0.02\nmass = 0.0004\nfluid_disk = 0 0 0.1\nt_end = 1\n' "$TABLE" > "$T/r.ini"
+[ "$("$B/vv" stats radius "$T/r.ini" 100)" = 0.112838 ] && ok "vv stats radius: l0 sqrt(N / pi) at the case's l0" || no "vv stats radius: $("$B/vv" stats radius "$T/r.ini" 100 2>&1)"
+printf '1000 40 45 60\n10000 50 nan 30\n' > "$T/tab"
+"$B/vv" stats scale "$T/tab" > "$T/sc" && grep -q "simplicial 1.25, supernodal -, amg 0.50" "$T/sc" && grep -q "crossover: N = 3162 " "$T/sc" \
+  && ok "vv stats scale: growth per decade and the crossover" || no "vv stats scale: $(cat "$T/sc")"
+
 # determinism across thread counts
 printf '%s\nfluid_disk = 0 0 0.1\nstrain_rate = 1\nt_end = 0.05\noutput_every = 0.005\njitter = 0.05\n' "$TABLE" > "$T/det.ini"
 OMP_NUM_THREADS=1 "$B/mpf" "$T/det.ini" --out "$T/t1" --quiet && OMP_NUM_THREADS=2 "$B/mpf" "$T/det.ini" --out "$T/t2" --quiet

@@ -50,7 +50,7 @@ for conf in $confs; do
   printf "\n"
 done
 # ratio A B LABEL: the median over the rounds of configuration A's time over B's
-ratio() { printf "%s, median of the per-round ratios: %.2f\n" "$3" "$(paste "$T/$1.us" "$T/$2.us" | awk '{print $1 / $2}' | median)"; }
+ratio() { printf "%s, median of the per-round ratios: %.2f\n" "$3" "$("$B/vv" stats ratio "$T/$1.us" "$T/$2.us")"; }
 ratio full_implicit:woodbury symplectic:woodbury "full_implicit / symplectic"
 ratio full_implicit:woodbury:supernodal full_implicit:woodbury "full_implicit: supernodal / simplicial factorisation"
 # the paper's droplet is 10,000 steps: what these medians make of it (the goal: 60 s)

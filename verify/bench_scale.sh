@@ -31,7 +31,7 @@ t_end=$(awk "BEGIN {print $STEPS * 0.001}")
 printf "%8s %-13s %10s %7s %7s %7s   (median of %s, %s steps)\n" N solver us/p-step iters inner solve "$RUNS" "$STEPS"
 [ -n "$DATA" ] && echo "# N us_simplicial us_supernodal us_amg iters_simplicial iters_supernodal iters_amg inner_amg share_simplicial share_supernodal share_amg ($(date -u +%Y-%m-%d), $STEPS steps, medians of $RUNS up to $RUNS_MAX_N)" > "$DATA"
 for n in $NS; do
-  R=$(awk "BEGIN {printf \"%.6f\", 0.01 * sqrt($n / 3.14159265358979)}")
+  R=$("$B/vv" stats radius verify/droplet_oscillation.ini "$n")   # N particles at the case's l0
   runs=$RUNS
   [ "$n" -gt "$RUNS_MAX_N" ] && runs=1
   nf=""
@@ -64,19 +64,7 @@ for n in $NS; do
   echo "$nf ${us_simplicial:-nan} ${us_supernodal:-nan} ${us_amg:-nan} ${it_simplicial:-nan} ${it_supernodal:-nan} ${it_amg:-nan} ${in_amg:-nan} ${sh_simplicial:-nan} ${sh_supernodal:-nan} ${sh_amg:-nan}" >> "$T/table"
 done
 [ -n "$DATA" ] && cat "$T/table" >> "$DATA"
-# growth per decade of N between neighbouring rows (the goal: at most 1.5)
-awk 'function g(a, b, d) { return (a == "nan" || b == "nan" || b + 0 <= 0) ? "-" : sprintf("%.2f", (a / b)^(1 / d)) }
-     NR > 1 { d = log($1 / pn) / log(10);
-       printf "growth per decade, N = %s to %s: simplicial %s, supernodal %s, amg %s\n", pn, $1,
-         g($2, p2, d), g($3, p3, d), g($4, p4, d) }
-     { pn = $1; p2 = $2; p3 = $3; p4 = $4 }' "$T/table"
+# growth per decade of N between neighbouring rows (the goal: at most 1.5), and the
 # crossover: the first N where AMG is cheaper than the faster CHOLMOD factorisation,
-# log-linear between the bracketing rows
-awk 'function best(a, b) { return b == "nan" || (a != "nan" && a + 0 <= b + 0) ? a : b }
-     { c = best($2, $3) }
-     $4 == "nan" || c == "nan" { na = 1; exit }
-     NR > 1 && pd > 0 && $4 - c <= 0 { r = log($1 / pn) * pd / (pd - ($4 - c));
-       printf "crossover: N = %.0f (AMG cheaper from there on)\n", pn * exp(r); found = 1; exit }
-     { pn = $1; pd = $4 - c }
-     END { if (na) print "crossover: not measured (amg or both CHOLMOD factorisations left out)";
-           else if (!found) print "crossover: none in the measured range (CHOLMOD cheaper throughout)" }' "$T/table"
+# log-linear between the bracketing rows (vv stats scale)
+"$B/vv" stats scale "$T/table"

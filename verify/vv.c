@@ -31,6 +31,7 @@ static void usage(FILE *f)
 		"       vv study OUT [--table FILE]\n"
 		"       vv calibrate combine ROWS... | strength TARGET GAMMA | secant S1 SIGMA1 TARGET |\n"
 		"                cell FILE COLUMN [MODEL] | last ROWS COLUMN\n"
+		"       vv stats median [FILE] | ratio FILE_A FILE_B | radius CASE N | scale TABLE\n"
 		"       vv states film|drop DIR | vv variant DIR NAME SETTINGS | vv variant --header\n"
 		"       vv adopt STUDY.csv OUT.csv\n"
 		"       vv settling OUT DIR... | vv protocol OUT LONG DIR...\n"
@@ -78,6 +79,10 @@ static void usage(FILE *f)
 		"       error of sigma over a film's realisations (row.csv lines, vv_combine's rule), the\n"
 		"       lattice's first guess TARGET / GAMMA, the secant step S1 TARGET / SIGMA1, a cell of\n"
 		"       calibration.csv by column and model, a cell of a row file's last row by column.\n"
+		"stats  the benchmark scripts' statistics (verify/vv_benchstats.c): the median of a file's\n"
+		"       numbers (- or none: standard input), the median of the per-line ratios of two files,\n"
+		"       the radius l0 sqrt(N / pi) of N particles at CASE's l0, and bench_scale's growth\n"
+		"       per decade and AMG crossover from its TABLE.\n"
 		"study  the methods study's analysis (verify/vv_study.c), OUT/methods.csv,\n"
 		"       OUT/calibration.csv and the rows' series.csv into OUT/analysis.json: the bulk\n"
 		"       pressure's line fits, momentum drifts, the stability map against the capillary\n"
@@ -303,6 +308,8 @@ int main(int argc, char **argv)
 		return vv_study_main(argc, argv);
 	if (!strcmp(argv[1], "calibrate"))
 		return vv_calibrate_main(argc, argv);
+	if (!strcmp(argv[1], "stats"))
+		return vv_stats_main(argc, argv);
 	if (!strcmp(argv[1], "states"))
 		return vv_states_main(argc, argv);
 	if (!strcmp(argv[1], "variant"))
@@ -353,7 +360,7 @@ int main(int argc, char **argv)
 	int plan = !strcmp(argv[1], "plan"), peer = !strcmp(argv[1], "peer");
 	if (!plan && !peer && strcmp(argv[1], "judge")) {
 		fprintf(stderr,
-			"vv: unknown command '%s' (plan, judge, peer, row, coverage, methods, study, calibrate, states, variant, adopt, settling, protocol, progress, cost or field)\n",
+			"vv: unknown command '%s' (plan, judge, peer, row, coverage, methods, study, calibrate, stats, states, variant, adopt, settling, protocol, progress, cost or field)\n",
 			argv[1]);
 		return 2;
 	}

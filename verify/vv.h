@@ -519,4 +519,9 @@ double vv_errbar_pool(const struct vv_bench *b, int nc, int *dof);
 /* vv calibrate (vv_calib.c): the methods study's calibration arithmetic and lookups */
 int vv_calibrate_main(int argc, char **argv);
 
+/* vv stats (vv_benchstats.c): the benchmark scripts' medians, ratios, radius and scaling;
+   vv_median sorts v */
+double vv_median(double *v, size_t n);
+int vv_stats_main(int argc, char **argv);
+
 #endif
