@@ -53,6 +53,11 @@ int data_text_col(const struct data_text *t, const char *name); /* -1 if none */
 /* The cell's text, "" for col < 0 or out of range; as a number, NaN if it is not one. */
 const char *data_text_get(const struct data_text *t, size_t row, int col);
 double data_text_num(const struct data_text *t, size_t row, int col);
+/* The same by the column's name ("" and NaN when there is no such column). */
+const char *data_text_get_named(const struct data_text *t, size_t row, const char *name);
+double data_text_num_named(const struct data_text *t, size_t row, const char *name);
+/* A cell's text as a number: NaN unless the whole text is one. */
+double data_cell_num(const char *s);
 void data_text_free(struct data_text *t);
 
 /* --- legacy VTK ASCII POLYDATA snapshots (solver/output.c output_vtk): POINTS,

@@ -150,12 +150,26 @@ const char *data_text_get(const struct data_text *t, size_t row, int col)
 	return t->cell[row * t->ncol + (size_t)col];
 }
 
-double data_text_num(const struct data_text *t, size_t row, int col)
+double data_cell_num(const char *s)
 {
-	const char *s = data_text_get(t, row, col);
 	char *end;
 	double v = strtod(s, &end);
 	return end != s && *end == 0 ? v : NAN;
+}
+
+double data_text_num(const struct data_text *t, size_t row, int col)
+{
+	return data_cell_num(data_text_get(t, row, col));
+}
+
+const char *data_text_get_named(const struct data_text *t, size_t row, const char *name)
+{
+	return data_text_get(t, row, data_text_col(t, name));
+}
+
+double data_text_num_named(const struct data_text *t, size_t row, const char *name)
+{
+	return data_text_num(t, row, data_text_col(t, name));
 }
 
 void data_text_free(struct data_text *t)

@@ -27,7 +27,7 @@ static const char *g(const struct data_text *t, const char *v, const char *col, 
 	long r = row_of(t, v);
 	if (r < 0)
 		return "n/a";
-	snprintf(buf, cap, "%.3g", data_text_num(t, (size_t)r, data_text_col(t, col)));
+	snprintf(buf, cap, "%.3g", data_text_num_named(t, (size_t)r, col));
 	return buf;
 }
 
@@ -35,9 +35,7 @@ static const char *g(const struct data_text *t, const char *v, const char *col, 
 static const char *ran(const struct data_text *t, const char *v)
 {
 	long r = row_of(t, v);
-	return r < 0                                                                     ? "not run"
-	       : strcmp(data_text_get(t, (size_t)r, data_text_col(t, "state")), "fails") ? "runs"
-											 : "fails";
+	return r < 0 ? "not run" : strcmp(data_text_get_named(t, (size_t)r, "state"), "fails") ? "runs" : "fails";
 }
 
 /* The table: a row per variant, its cells as study.csv has them, the budget verdict of vv adopt. */
@@ -89,7 +87,7 @@ static void conclusions(FILE *f, const struct data_text *t)
 	long d = row_of(t, "default");
 	char pct[32] = "n/a";
 	if (d >= 0)
-		snprintf(pct, sizeof pct, "%.0f", data_text_num(t, (size_t)d, data_text_col(t, "virial_vs_film_pct")));
+		snprintf(pct, sizeof pct, "%.0f", data_text_num_named(t, (size_t)d, "virial_vs_film_pct"));
 	fprintf(f,
 		"(2) The paper's capillary measure, the interior mean of the Eq.~(6) pressure, overstates the "
 		"mechanical pressure of a relaxed drop: at $R=0.1$, $P R$ is %s from Eq.~(6) but %s from the virial. In "
@@ -169,7 +167,7 @@ static double settled(const struct data_text *t, const char *w, const char *m, c
 	double v = NAN;
 	for (size_t r = 0; r < t->n; r++)
 		if (!strcmp(data_text_get(t, r, cw), w) && !strcmp(data_text_get(t, r, cm), m))
-			v = data_text_num(t, r, data_text_col(t, col));
+			v = data_text_num_named(t, r, col);
 	return v;
 }
 

@@ -229,18 +229,16 @@ static void calibration(FILE *f, struct study *s)
 	macro_begin(f, "CalibrationRows");
 	const struct data_text *t = &s->st.cal;
 	for (size_t i = 0; s->st.have_cal && i < t->n; i++) {
-#define CELL(name) data_text_num(t, i, data_text_col(t, name))
-		study_title(f, data_text_get(t, i, data_text_col(t, "model")));
+		study_title(f, data_text_get_named(t, i, "model"));
 		fputs(" & ", f);
-		tex_num(f, CELL("strength_lattice"), 3);
+		tex_num(f, data_text_num_named(t, i, "strength_lattice"), 3);
 		fputs(" & ", f);
-		tex_pm(f, CELL("sigma_trial"), CELL("sigma_trial_err"), 4);
+		tex_pm(f, data_text_num_named(t, i, "sigma_trial"), data_text_num_named(t, i, "sigma_trial_err"), 4);
 		fputs(" & ", f);
-		tex_num(f, CELL("strength"), 4);
+		tex_num(f, data_text_num_named(t, i, "strength"), 4);
 		fputs(" & ", f);
-		tex_pm(f, CELL("sigma"), CELL("sigma_err"), 4);
+		tex_pm(f, data_text_num_named(t, i, "sigma"), data_text_num_named(t, i, "sigma_err"), 4);
 		fputs(" \\\\\n", f);
-#undef CELL
 	}
 	if (!s->st.have_cal)
 		fputs("\\multicolumn{5}{@{}l}{no study/calibration.csv} \\\\\n", f);

@@ -9,14 +9,14 @@
 #include "latex.h"
 #include "study.h"
 
-static const char *const KNOWN[] = { "manybody", "pairwise", "tm", "csf" };
-static const char *const KNOWN_TITLE[] = { "many-body", "pairwise (Kondo et al.\\ 2007)", "Tartakovsky--Meakin",
-					   "CSF" };
+/* the titles of vv_study_known, in its order */
+static const char *const KNOWN_TITLE[VV_STUDY_NKNOWN] = { "many-body", "pairwise (Kondo et al.\\ 2007)",
+							  "Tartakovsky--Meakin", "CSF" };
 
 void study_title(FILE *f, const char *model)
 {
-	for (size_t k = 0; k < sizeof KNOWN / sizeof KNOWN[0]; k++)
-		if (vv_study_is(model, KNOWN[k])) {
+	for (size_t k = 0; k < VV_STUDY_NKNOWN; k++)
+		if (vv_study_is(model, vv_study_known[k])) {
 			fputs(KNOWN_TITLE[k], f);
 			return;
 		}

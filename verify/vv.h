@@ -451,6 +451,9 @@ extern const char vv_row_header[];
    theory reference from `starts` starts of the minimiser (below 2: none, the columns NaN);
    the rows written in *nrows */
 extern const char vv_methods_header[];
+/* the 0-based field of a row.csv line (OUT/methods/NAME/row.csv) by its column's name, -1
+   if none */
+int vv_methods_row_column(const char *name);
 int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err);
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
 

@@ -16,23 +16,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "data.h"
 #include "vv.h"
 
-#define MAX_ROWS   64
-#define ROW_FIELDS 64
-
-/* the columns of a row.csv line: the plan's settings, vv row's cells, the folder */
-static int row_column(const char *name)
-{
-	char head[1024];
-	snprintf(head, sizeof head, "experiment,scene,model,integrator,l0,dt,res,R,strength,seed,measure,%s,dir",
-		 vv_row_header);
-	int k = 0;
-	for (char *save = NULL, *t = strtok_r(head, ",", &save); t; t = strtok_r(NULL, ",", &save), k++)
-		if (!strcmp(t, name))
-			return k;
-	return -1;
-}
+#define MAX_ROWS 64
 
 /* field k of a CSV line (no quoting: a cell holds no comma) into out */
 static int field(const char *line, int k, char *out, size_t cap)
@@ -48,13 +35,6 @@ static int field(const char *line, int k, char *out, size_t cap)
 	return 0;
 }
 
-static double number(const char *s)
-{
-	char *end;
-	double v = strtod(s, &end);
-	return end != s && (*end == 0 || *end == '\n') ? v : NAN;
-}
-
 static int usage_error(const char *what)
 {
 	fprintf(stderr, "vv calibrate: %s (see vv --help)\n", what);
@@ -63,7 +43,7 @@ static int usage_error(const char *what)
 
 static int combine(int argc, char **argv)
 {
-	int cs = row_column("sigma"), ce = row_column("sigma_err"), n = 0;
+	int cs = vv_methods_row_column("sigma"), ce = vv_methods_row_column("sigma_err"), n = 0;
 	double x[MAX_ROWS], e[MAX_ROWS];
 	for (int a = 0; a < argc; a++) {
 		FILE *f = fopen(argv[a], "r");
@@ -81,8 +61,8 @@ static int combine(int argc, char **argv)
 				fclose(f);
 				return 2;
 			}
-			x[n] = number(c);
-			e[n++] = field(line, ce, c, sizeof c) ? NAN : number(c);
+			x[n] = data_cell_num(c);
+			e[n++] = field(line, ce, c, sizeof c) ? NAN : data_cell_num(c);
 		}
 		fclose(f);
 	}
@@ -117,7 +97,7 @@ static int cell(const char *path, const char *column, const char *model)
 
 static int last(const char *path, const char *column)
 {
-	int k = row_column(column);
+	int k = vv_methods_row_column(column);
 	if (k < 0)
 		return usage_error("no such column of a row");
 	FILE *f = fopen(path, "r");
@@ -144,7 +124,8 @@ int vv_calibrate_main(int argc, char **argv)
 	if (!strcmp(w, "combine") && argc > 3)
 		return combine(argc - 3, argv + 3);
 	if ((!strcmp(w, "strength") && argc == 5) || (!strcmp(w, "secant") && argc == 6)) {
-		double a = number(argv[3]), b = number(argv[4]), c = argc == 6 ? number(argv[5]) : 1;
+		double a = data_cell_num(argv[3]), b = data_cell_num(argv[4]),
+		       c = argc == 6 ? data_cell_num(argv[5]) : 1;
 		double s = argc == 6 ? a * c / b : a / b;
 		if (!isfinite(s))
 			return usage_error("the strength is not a finite number");

@@ -79,12 +79,18 @@ static const struct acc *acc_get(const struct acc *a, int na, const char *key)
 	return NULL;
 }
 
-/* a cell as a number: NaN for "nan", "" or text */
-static double num(const char *s)
+/* the columns of a row.csv line, the layout read here by position: the plan's settings,
+   vv row's cells, the folder */
+int vv_methods_row_column(const char *name)
 {
-	char *end;
-	double v = strtod(s, &end);
-	return end != s && *end == '\0' ? v : NAN;
+	char head[1024];
+	snprintf(head, sizeof head, "experiment,scene,model,integrator,l0,dt,res,R,strength,seed,measure,%s,dir",
+		 vv_row_header);
+	int k = 0;
+	for (char *save = NULL, *t = strtok_r(head, ",", &save); t; t = strtok_r(NULL, ",", &save), k++)
+		if (!strcmp(t, name))
+			return k;
+	return -1;
 }
 
 /* vv_combine's standard error of the mean over n values: sqrt(max(sd^2, mean err^2) / n) */
@@ -172,7 +178,7 @@ static void write_row(FILE *f, const struct mrow *r, const char *experiment, dou
 		fprintf(f, ",%s", r->f[k]);
 	fprintf(f, ",%s", r->f[15]);
 	put(f, rel);
-	double s = num(r->f[14]);
+	double s = data_cell_num(r->f[14]);
 	put(f, r->th_stress);
 	put(f, r->th_stress_se);
 	put(f, r->th_energy);
@@ -255,7 +261,7 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 	char key[512];
 	for (size_t i = 0; i < n; i++) {
 		const char *const *f = r[i].f;
-		double s = num(f[14]);
+		double s = data_cell_num(f[14]);
 		if (strcmp(f[11], "ok") || !isfinite(s))
 			continue;
 		snprintf(key, sizeof key, "%s|%s|%s|%s|%s|%s|%s|%s\x1f%s|%s", f[0], f[1], f[2], f[3], f[4], f[5], f[6],
@@ -280,7 +286,7 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 		const char *const *f = x->f;
 		snprintf(key, sizeof key, "%s|%s", f[2], f[1]);
 		const struct acc *a = acc_get(rs, nrs, key);
-		double s = num(f[14]), e = num(f[15]);
+		double s = data_cell_num(f[14]), e = data_cell_num(f[15]);
 		x->err_text = f[15];
 		if (a && isfinite(s) && isfinite(e)) {
 			double rel = sqrt(a->s / a->n);
@@ -331,9 +337,9 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 			ref = c->s / c->n, rerr = comb_se(c);
 		write_row(o.f, x, f[0], rel, ref, rerr);
 		rows++;
-		double R = num(f[7]);
-		if (num(f[4]) == 0.01 && !strcmp(f[2], "manybody") && !strcmp(f[3], "full_implicit") &&
-		    num(f[6]) == 0.032 && num(f[9]) == 1 &&
+		double R = data_cell_num(f[7]);
+		if (data_cell_num(f[4]) == 0.01 && !strcmp(f[2], "manybody") && !strcmp(f[3], "full_implicit") &&
+		    data_cell_num(f[6]) == 0.032 && data_cell_num(f[9]) == 1 &&
 		    ((!strcmp(f[0], "calibration") && !strcmp(f[1], "film")) || (!strcmp(f[0], "bulk") && R == 0.2) ||
 		     (!strcmp(f[0], "momentum") && !strcmp(f[1], "drop_osc")))) {
 			write_row(o.f, x, "resolution", rel, ref, rerr);

@@ -234,7 +234,7 @@ static char *summary_line(const struct data_text *t, int film, const char *k, co
 		double d = NAN;
 		for (size_t r = 0; r < t->n; r++)
 			if (!strcmp(data_text_get(t, r, key), k))
-				d = data_text_num(t, r, data_text_col(t, "surface_per_length"));
+				d = data_text_num_named(t, r, "surface_per_length");
 		fprintf(f, "n_surf %s (%.2f /m, %d runs): P_mech R %.4f, sd %.4f; energy per length %.5f", k, d, n, m,
 			sd, e);
 	}

@@ -25,17 +25,7 @@ int vv_study_close(double a, double b)
 }
 
 /* models in the paper's order first (the many-body model, then its comparisons) */
-static const char *const KNOWN[] = { "manybody", "pairwise", "tm", "csf" };
-
-static double cell(const struct data_text *t, size_t i, const char *name)
-{
-	return data_text_num(t, i, data_text_col(t, name));
-}
-
-static const char *text(const struct data_text *t, size_t i, const char *name)
-{
-	return data_text_get(t, i, data_text_col(t, name));
-}
+const char *const vv_study_known[VV_STUDY_NKNOWN] = { "manybody", "pairwise", "tm", "csf" };
 
 static double table_num(const struct data_case *tc, const char *key)
 {
@@ -59,33 +49,37 @@ int vv_study_load(struct vv_study *st, const char *dir, const char *table, struc
 	const struct data_text *t = &st->t;
 	for (size_t i = 0; i < t->n; i++) {
 		struct vv_study_run *r = &st->r[st->n++];
-		r->experiment = text(t, i, "experiment");
-		r->scene = text(t, i, "scene");
-		r->model = text(t, i, "model");
-		r->integrator = text(t, i, "integrator");
-		r->status = text(t, i, "status");
-		r->cause = text(t, i, "cause");
-		r->measure = text(t, i, "measure");
-		r->dir = text(t, i, "dir");
+		r->experiment = data_text_get_named(t, i, "experiment");
+		r->scene = data_text_get_named(t, i, "scene");
+		r->model = data_text_get_named(t, i, "model");
+		r->integrator = data_text_get_named(t, i, "integrator");
+		r->status = data_text_get_named(t, i, "status");
+		r->cause = data_text_get_named(t, i, "cause");
+		r->measure = data_text_get_named(t, i, "measure");
+		r->dir = data_text_get_named(t, i, "dir");
 		r->ok = vv_study_is(r->status, "ok");
 		r->cause = r->cause ? r->cause : "";
 		r->ran = r->ok || vv_study_is(r->cause, "energy") || vv_study_is(r->cause, "clustering");
-		r->l0 = cell(t, i, "l0"), r->dt = cell(t, i, "dt"), r->res = cell(t, i, "res");
-		r->R = cell(t, i, "R"), r->t_fail = cell(t, i, "t_fail");
-		r->sigma = cell(t, i, "sigma"), r->sigma_err = cell(t, i, "sigma_err");
-		r->sigma_ref = cell(t, i, "sigma_ref"), r->wall_s = cell(t, i, "wall_s");
-		r->err_theory = cell(t, i, "err_theory"), r->err_ref = cell(t, i, "err_ref");
-		r->psteps = cell(t, i, "particle_steps"), r->dmin = cell(t, i, "dmin");
-		r->nn_spread = cell(t, i, "nn_spread"), r->energy_rise = cell(t, i, "energy_rise");
-		r->mom_drift = cell(t, i, "mom_drift"), r->com_dev = cell(t, i, "com_dev");
-		r->area_ratio = cell(t, i, "area_ratio"), r->p_int = cell(t, i, "p_int");
-		r->p_int_err = cell(t, i, "p_int_err");
-		r->p_eq6 = data_text_col(t, "p_eq6") >= 0 ? cell(t, i, "p_eq6") : NAN;
+		r->l0 = data_text_num_named(t, i, "l0"), r->dt = data_text_num_named(t, i, "dt"),
+		r->res = data_text_num_named(t, i, "res");
+		r->R = data_text_num_named(t, i, "R"), r->t_fail = data_text_num_named(t, i, "t_fail");
+		r->sigma = data_text_num_named(t, i, "sigma"), r->sigma_err = data_text_num_named(t, i, "sigma_err");
+		r->sigma_ref = data_text_num_named(t, i, "sigma_ref"), r->wall_s = data_text_num_named(t, i, "wall_s");
+		r->err_theory = data_text_num_named(t, i, "err_theory"),
+		r->err_ref = data_text_num_named(t, i, "err_ref");
+		r->psteps = data_text_num_named(t, i, "particle_steps"), r->dmin = data_text_num_named(t, i, "dmin");
+		r->nn_spread = data_text_num_named(t, i, "nn_spread"),
+		r->energy_rise = data_text_num_named(t, i, "energy_rise");
+		r->mom_drift = data_text_num_named(t, i, "mom_drift"),
+		r->com_dev = data_text_num_named(t, i, "com_dev");
+		r->area_ratio = data_text_num_named(t, i, "area_ratio"), r->p_int = data_text_num_named(t, i, "p_int");
+		r->p_int_err = data_text_num_named(t, i, "p_int_err");
+		r->p_eq6 = data_text_col(t, "p_eq6") >= 0 ? data_text_num_named(t, i, "p_eq6") : NAN;
 	}
-	for (size_t k = 0; k < sizeof KNOWN / sizeof KNOWN[0]; k++)
+	for (size_t k = 0; k < VV_STUDY_NKNOWN; k++)
 		for (size_t i = 0; i < st->n; i++)
-			if (vv_study_is(st->r[i].model, KNOWN[k])) {
-				st->model[st->nmodel++] = KNOWN[k];
+			if (vv_study_is(st->r[i].model, vv_study_known[k])) {
+				st->model[st->nmodel++] = vv_study_known[k];
 				break;
 			}
 	for (size_t i = 0; i < st->n && st->nmodel < VV_STUDY_MAXG; i++) {
@@ -106,8 +100,8 @@ int vv_study_load(struct vv_study *st, const char *dir, const char *table, struc
 		if (!st->have_cal)
 			fprintf(stderr, "vv study: %s\n", e2.msg);
 		for (size_t i = 0; st->have_cal && i < st->cal.n && !isfinite(st->target); i++) {
-			st->target = cell(&st->cal, i, "target");
-			st->target_err = cell(&st->cal, i, "target_err");
+			st->target = data_text_num_named(&st->cal, i, "target");
+			st->target_err = data_text_num_named(&st->cal, i, "target_err");
 		}
 	}
 	for (size_t i = 0; i < st->n && !isfinite(st->target); i++)

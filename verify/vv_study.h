@@ -15,6 +15,11 @@
 #define VV_STUDY_MAXG   32   /* models, scenes, (model, integrator) groups */
 #define VV_STUDY_WITHIN 0.05 /* accurate enough: within 5 % of the converged sigma */
 
+/* the models in the paper's order (the many-body model, then its comparisons): the rows'
+   other models follow them in file order */
+#define VV_STUDY_NKNOWN 4
+extern const char *const vv_study_known[VV_STUDY_NKNOWN];
+
 struct vv_study_run {
 	const char *experiment, *scene, *model, *integrator, *status, *cause, *measure, *dir;
 	double l0, dt, res, R, t_fail, sigma, sigma_err, sigma_ref, wall_s, psteps;
