@@ -539,7 +539,10 @@ static void test_methods_collect(void **state)
 	snprintf(out, sizeof out, "%s/%s", tmp_dir(), out_rel);
 	size_t n = 0;
 	struct mpf_error err = { 0 };
-	assert_int_equal(vv_methods_collect(out, 2, &n, &err), MPF_OK);
+	tmp_write("mstudy/table1.ini", TABLE1);
+	char table1[300];
+	snprintf(table1, sizeof table1, "%s/mstudy/table1.ini", tmp_dir());
+	assert_int_equal(vv_methods_collect(out, table1, 2, &n, &err), MPF_OK);
 	assert_int_equal(n, 7); /* five rows, the calibration film of seed 1 and bulk_a again as resolution */
 	char path[400];
 	snprintf(path, sizeof path, "%s/methods.csv", out);
@@ -580,9 +583,21 @@ static void test_methods_collect(void **state)
 	assert_int_equal(seen, 7);
 	assert_int_equal(res, 2);
 	data_text_free(&t);
+	/* Table 1 read from its file: at another l0 no row is Table 1's, none repeats */
+	tmp_write("mstudy/table1_l0.ini", "dt = 0.001\nl0 = 0.02\nres = 0.032\n");
+	snprintf(table1, sizeof table1, "%s/mstudy/table1_l0.ini", tmp_dir());
+	assert_int_equal(vv_methods_collect(out, table1, 0, &n, &err), MPF_OK);
+	assert_int_equal(n, 5);
+	/* a table without res is an error naming the file and key */
+	tmp_write("mstudy/table1_nores.ini", "dt = 0.001\nl0 = 0.01\n");
+	snprintf(table1, sizeof table1, "%s/mstudy/table1_nores.ini", tmp_dir());
+	assert_int_not_equal(vv_methods_collect(out, table1, 0, &n, &err), MPF_OK);
+	assert_non_null(strstr(err.msg, "table1_nores.ini: key 'res'"));
+	snprintf(table1, sizeof table1, "%s/mstudy/table1.ini", tmp_dir());
+	err = (struct mpf_error){ 0 };
 	/* a row with a field missing */
 	tmp_write("mstudy/methods/bulk_b/row.csv", "bulk,drop_rest,manybody\n");
-	assert_int_not_equal(vv_methods_collect(out, 0, &n, &err), MPF_OK);
+	assert_int_not_equal(vv_methods_collect(out, table1, 0, &n, &err), MPF_OK);
 	assert_non_null(strstr(err.msg, "bulk_b/row.csv:1"));
 }
 

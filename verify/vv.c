@@ -27,7 +27,7 @@ static void usage(FILE *f)
 		"       vv row RUN_DIR [--measure film|laplace|period|none] [--window W] [--fit T0 T1]\n"
 		"                [--uref U] [--esigma S] | vv row --header\n"
 		"       vv coverage RESULTS.json RESULTS.json... [--out FILE.csv]\n"
-		"       vv methods OUT [--starts N | --no-theory]\n"
+		"       vv methods OUT [--starts N | --no-theory] [--table1 FILE]\n"
 		"       vv study OUT [--table FILE]\n"
 		"       vv calibrate combine ROWS... | strength TARGET GAMMA | secant S1 SIGMA1 TARGET |\n"
 		"                cell FILE COLUMN [MODEL] | last ROWS COLUMN\n"
@@ -74,7 +74,8 @@ static void usage(FILE *f)
 		"       and the theory reference of the run's own case (the reconstructed face's surface\n"
 		"       stress and energy, solver/theory.c, from N starts of the minimiser, default 6)\n"
 		"       with err_theory = |sigma / stress - 1| (verify/vv_methods.c); --no-theory leaves\n"
-		"       those columns nan.\n"
+		"       those columns nan. The runs at Table 1's l0 and res (--table1, default\n"
+		"       reference/table1.ini) repeat as the resolution experiment's rows.\n"
 		"calibrate  the methods study's calibration (verify/vv_calib.c): the mean and standard\n"
 		"       error of sigma over a film's realisations (row.csv lines, vv_combine's rule), the\n"
 		"       lattice's first guess TARGET / GAMMA, the secant step S1 TARGET / SIGMA1, a cell of\n"
@@ -320,10 +321,12 @@ int main(int argc, char **argv)
 		return vv_settling_main(argc, argv);
 	if (!strcmp(argv[1], "methods")) {
 		int starts = 6;
-		const char *dir = NULL;
+		const char *dir = NULL, *table1 = "reference/table1.ini";
 		for (int i = 2; i < argc; i++)
 			if (!strcmp(argv[i], "--no-theory"))
 				starts = 0;
+			else if (!strcmp(argv[i], "--table1") && i + 1 < argc)
+				table1 = argv[++i];
 			else if (!strcmp(argv[i], "--starts") && i + 1 < argc) {
 				char *end;
 				long v = strtol(argv[++i], &end, 10);
@@ -344,7 +347,7 @@ int main(int argc, char **argv)
 		}
 		size_t rows = 0;
 		struct mpf_error err = { 0 };
-		if (vv_methods_collect(dir, starts, &rows, &err)) {
+		if (vv_methods_collect(dir, table1, starts, &rows, &err)) {
 			fprintf(stderr, "%s\n", err.msg);
 			return 2;
 		}

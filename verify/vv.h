@@ -448,13 +448,14 @@ struct vv_row_opts {
 };
 extern const char vv_row_header[];
 /* vv methods: OUT/methods/<run>/row.csv into OUT/methods.csv (verify/vv_methods.c), the
-   theory reference from `starts` starts of the minimiser (below 2: none, the columns NaN);
-   the rows written in *nrows */
+   theory reference from `starts` starts of the minimiser (below 2: none, the columns NaN),
+   Table 1's l0 and res from the table file table1 (reference/table1.ini); the rows written
+   in *nrows */
 extern const char vv_methods_header[];
 /* the 0-based field of a row.csv line (OUT/methods/NAME/row.csv) by its column's name, -1
    if none */
 int vv_methods_row_column(const char *name);
-int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err);
+int vv_methods_collect(const char *out, const char *table1, int starts, size_t *nrows, struct mpf_error *err);
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
 
 /* --- the reproduction study's rows and the adoption rule (vv_adopt.c) --- */

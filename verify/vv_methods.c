@@ -21,7 +21,8 @@
       stress is a draw between nearby minima, known to about 6% from six starts, against
       the 17 to 29% by which the many-body film's stress scatters between realisations.
       None for CSF, which has no energy, and for a run whose folder holds no case.txt;
-   4. the l0 = 0.01 runs of the other experiments repeated as resolution rows.
+   4. the runs at Table 1's l0 and r_es (read from the table file, reference/table1.ini)
+      of the other experiments repeated as resolution rows.
    The same rules as the shell collect they replace, which they reproduce cell for cell
    but for the added columns. */
 #include <glob.h>
@@ -51,11 +52,14 @@ struct mrow {
 	const char *err_text; /* sigma_err as written when not recomputed */
 };
 
-/* sums over a group: value, square, error square, count */
+/* sums over a group: value, square, error square, count; and for the films' groups the
+   values themselves, which vv_combine takes */
+#define ACC_VALUES 64
 struct acc {
 	char key[256];
 	double s, q, e;
 	int n;
+	double v[ACC_VALUES], ve[ACC_VALUES];
 };
 
 static struct acc *acc_find(struct acc *a, int *na, const char *key)
@@ -93,11 +97,45 @@ int vv_methods_row_column(const char *name)
 	return -1;
 }
 
-/* vv_combine's standard error of the mean over n values: sqrt(max(sd^2, mean err^2) / n) */
-static double comb_se(const struct acc *x)
+/* a film's value and error into its group, kept for vv_combine (0: the group is full) */
+static int acc_keep(struct acc *x, double v, double e)
 {
-	double m = x->s / x->n, sd2 = x->n > 1 ? (x->q - x->n * m * m) / (x->n - 1) : 0, w = x->e / x->n;
-	return sqrt((sd2 > w ? sd2 : w) / x->n);
+	if (x->n == ACC_VALUES)
+		return 0;
+	x->v[x->n] = v;
+	x->ve[x->n] = e;
+	x->s += v, x->q += v * v, x->e += e * e, x->n++;
+	return 1;
+}
+
+/* the group's mean and its standard error as the judge combines realisations */
+static void comb(const struct acc *x, double *mean, double *se)
+{
+	struct vv_mean m;
+	vv_combine(x->v, x->ve, x->n, &m);
+	*mean = m.mean;
+	*se = m.se;
+}
+
+/* Table 1's spacing and surface-tension radius, from the table file every case includes */
+static int table1_read(const char *path, double *l0, double *res, struct mpf_error *err)
+{
+	struct data_case dc;
+	int st = data_case_read(path, &dc, err);
+	if (st)
+		return st;
+	if (!data_case_get(&dc, "l0") || !data_case_get(&dc, "res"))
+		return mpf_fail(err, MPF_EINPUT, "%s: key '%s': vv methods needs Table 1's l0 and res", path,
+				data_case_get(&dc, "l0") ? "res" : "l0");
+	*l0 = dc.c.l0;
+	*res = dc.c.res;
+	return MPF_OK;
+}
+
+/* the same number as written in a row and as read from the table */
+static int same(const char *cell, double v)
+{
+	return fabs(data_cell_num(cell) - v) <= 1e-9 * fabs(v);
 }
 
 /* the relaxed (10) face of a run's case, cached by the parameters it depends on */
@@ -187,8 +225,12 @@ static void write_row(FILE *f, const struct mrow *r, const char *experiment, dou
 	fprintf(f, ",%s\n", r->f[28]);
 }
 
-int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_error *err)
+int vv_methods_collect(const char *out, const char *table1, int starts, size_t *nrows, struct mpf_error *err)
 {
+	double l0_t1 = NAN, res_t1 = NAN;
+	int tst = table1_read(table1, &l0_t1, &res_t1, err);
+	if (tst)
+		return tst;
 	char pat[4200];
 	snprintf(pat, sizeof pat, "%s/methods/*/row.csv", out);
 	glob_t g;
@@ -296,14 +338,17 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 		double errv = x->err_text ? e : x->err;
 		if (!strcmp(f[1], "film") && !strcmp(f[11], "ok") && isfinite(s)) {
 			snprintf(key, sizeof key, "%s|%s|%s|%s|%s", f[2], f[3], f[4], f[6], f[5]);
-			struct acc *b = acc_find(film, &nfilm, key);
-			if (b)
-				b->s += s, b->q += s * s, b->e += errv * errv, b->n++;
-			if (!strcmp(f[0], "calibration")) {
+			struct acc *b = acc_find(film, &nfilm, key), *c = NULL;
+			int cal_row = !strcmp(f[0], "calibration");
+			if (cal_row) {
 				snprintf(key, sizeof key, "%s|%s|%s|%s", f[2], f[3], f[4], f[6]);
-				struct acc *c = acc_find(cal, &ncal, key);
-				if (c)
-					c->s += s, c->q += s * s, c->e += errv * errv, c->n++;
+				c = acc_find(cal, &ncal, key);
+			}
+			if (!b || !acc_keep(b, s, errv) || (cal_row && (!c || !acc_keep(c, s, errv)))) {
+				st = mpf_fail(err, MPF_EINPUT,
+					      "vv methods: more than %d film groups or %d films in one (%s)", MAX_KEYS,
+					      ACC_VALUES, f[28]);
+				goto done;
 			}
 		}
 		x->th_stress = x->th_stress_se = x->th_energy = NAN;
@@ -332,14 +377,14 @@ int vv_methods_collect(const char *out, int starts, size_t *nrows, struct mpf_er
 		snprintf(key, sizeof key, "%s|%s|%s|%s", f[2], f[3], f[4], f[6]);
 		const struct acc *c = acc_get(cal, ncal, key);
 		if (b)
-			ref = b->s / b->n, rerr = comb_se(b);
+			comb(b, &ref, &rerr);
 		else if (c)
-			ref = c->s / c->n, rerr = comb_se(c);
+			comb(c, &ref, &rerr);
 		write_row(o.f, x, f[0], rel, ref, rerr);
 		rows++;
 		double R = data_cell_num(f[7]);
-		if (data_cell_num(f[4]) == 0.01 && !strcmp(f[2], "manybody") && !strcmp(f[3], "full_implicit") &&
-		    data_cell_num(f[6]) == 0.032 && data_cell_num(f[9]) == 1 &&
+		if (same(f[4], l0_t1) && !strcmp(f[2], "manybody") && !strcmp(f[3], "full_implicit") &&
+		    same(f[6], res_t1) && data_cell_num(f[9]) == 1 &&
 		    ((!strcmp(f[0], "calibration") && !strcmp(f[1], "film")) || (!strcmp(f[0], "bulk") && R == 0.2) ||
 		     (!strcmp(f[0], "momentum") && !strcmp(f[1], "drop_osc")))) {
 			write_row(o.f, x, "resolution", rel, ref, rerr);

@@ -201,7 +201,7 @@ collect)
 	cp "$O/methods/calibration.csv" "$O/calibration.csv"
 	# the rows, their errors with the realisations' scatter, the film reference and the
 	# theory reference of each run's case: verify/vv_methods.c
-	"$B/vv" methods "$O"
+	"$B/vv" methods "$O" --table1 "$here/../../reference/table1.ini"
 	;;
 *)
 	echo "usage: methods.sh mk|calibrate|run|collect ... (see its header)" >&2
