@@ -102,6 +102,9 @@ printf '2\n9\n4\n' > "$T/a"; printf '1\n3\n1\n' > "$T/b"
 [ "$("$B/vv" stats ratio "$T/a" "$T/b")" = 3 ] && ok "vv stats ratio: the median of the per-line ratios" || no "vv stats ratio"
 printf '%s\nl0 = 0.02\nmass = 0.0004\nfluid_disk = 0 0 0.1\nt_end = 1\n' "$TABLE" > "$T/r.ini"
 [ "$("$B/vv" stats radius "$T/r.ini" 100)" = 0.112838 ] && ok "vv stats radius: l0 sqrt(N / pi) at the case's l0" || no "vv stats radius: $("$B/vv" stats radius "$T/r.ini" 100 2>&1)"
+printf '%s\ndt = 0.002\nfluid_disk = 0 0 0.1\nt_end = 1\n' "$TABLE" > "$T/dt.ini"
+[ "$("$B/vv" stats t-end "$T/dt.ini" 300)" = 0.6 ] && ! "$B/vv" stats t-end "$T/dt.ini" 0 2> /dev/null \
+  && ok "vv stats t-end: STEPS at the case's own dt (0.002 here)" || no "vv stats t-end: $("$B/vv" stats t-end "$T/dt.ini" 300 2>&1)"
 printf '1000 40 45 60\n10000 50 nan 30\n' > "$T/tab"
 "$B/vv" stats scale "$T/tab" > "$T/sc" && grep -q "simplicial 1.25, supernodal -, amg 0.50" "$T/sc" && grep -q "crossover: N = 3162 " "$T/sc" \
   && ok "vv stats scale: growth per decade and the crossover" || no "vv stats scale: $(cat "$T/sc")"

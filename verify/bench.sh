@@ -18,7 +18,7 @@ RUNS=${RUNS:-3}
 STEPS=${STEPS:-300}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-t_end=$(awk "BEGIN {print $STEPS * 0.001}")
+t_end=$("$B/vv" stats t-end verify/droplet_oscillation.ini "$STEPS") || exit 1   # STEPS at the case's dt
 . "$(dirname "$0")/bench_lib.sh"
 confs="symplectic:woodbury full_implicit:woodbury full_implicit:woodbury:supernodal symplectic:block_jacobi"
 parts="total neighbour_search fields forces assembly analysis factorisation triangular_solves krylov"

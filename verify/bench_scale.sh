@@ -27,7 +27,7 @@ SOLVERS=${SOLVERS:-simplicial supernodal amg}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/bench_lib.sh"
-t_end=$(awk "BEGIN {print $STEPS * 0.001}")
+t_end=$("$B/vv" stats t-end verify/droplet_oscillation.ini "$STEPS") || exit 1   # STEPS at the case's dt
 printf "%8s %-13s %10s %7s %7s %7s   (median of %s, %s steps)\n" N solver us/p-step iters inner solve "$RUNS" "$STEPS"
 [ -n "$DATA" ] && echo "# N us_simplicial us_supernodal us_amg iters_simplicial iters_supernodal iters_amg inner_amg share_simplicial share_supernodal share_amg ($(date -u +%Y-%m-%d), $STEPS steps, medians of $RUNS up to $RUNS_MAX_N)" > "$DATA"
 for n in $NS; do

@@ -5,6 +5,7 @@
      ratio FILE_A FILE_B the median over the lines of A's number over B's (interleaved
                          rounds: the ratio measured side by side)
      radius CASE N       the radius of a disk of N particles at CASE's l0: l0 sqrt(N / pi)
+     t-end CASE STEPS    the end time of STEPS steps at CASE's dt
      scale TABLE         bench_scale's table (N us_simplicial us_supernodal us_amg ...):
                          the growth of each cost per decade of N between neighbouring rows,
                          and the N where AMG becomes cheaper than the faster CHOLMOD
@@ -162,9 +163,26 @@ int vv_stats_main(int argc, char **argv)
 		printf("%.6f\n", l0 * sqrt(n / 3.14159265358979323846));
 		return 0;
 	}
+	if (!strcmp(w, "t-end") && argc == 5) {
+		struct data_case dc;
+		struct mpf_error err = { 0 };
+		if (data_case_read(argv[3], &dc, &err)) {
+			fprintf(stderr, "vv stats: %s\n", err.msg);
+			return 2;
+		}
+		char *end;
+		long steps = strtol(argv[4], &end, 10);
+		if (*end || steps < 1) {
+			fprintf(stderr, "vv stats t-end: STEPS = '%s' must be a positive whole number\n", argv[4]);
+			return 2;
+		}
+		printf("%.10g\n", (double)steps * dc.c.dt);
+		return 0;
+	}
 	if (!strcmp(w, "scale") && argc == 4)
 		return scale(argv[3]);
-	fprintf(stderr, "vv stats: expected median [FILE], ratio FILE_A FILE_B, radius CASE N or scale TABLE "
+	fprintf(stderr, "vv stats: expected median [FILE], ratio FILE_A FILE_B, radius CASE N, t-end CASE STEPS or "
+			"scale TABLE "
 			"(see vv --help)\n");
 	return 2;
 }
