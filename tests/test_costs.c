@@ -147,10 +147,10 @@ static void test_progress_done(void **state)
 	size_t len = 0;
 	FILE *m = open_memstream(&buf, &len);
 	assert_int_equal(vv_progress_start(costs, st, NULL, 0, 5000, m, &err), MPF_OK);
-	assert_int_equal(vv_progress_done(costs, st, "b/s1", 5030, m, &err), MPF_OK);
+	assert_int_equal(vv_progress_done(costs, st, "b/s1", 5030, 1, m, &err), MPF_OK);
 	/* a run the start did not count (make re-ran it for its solver) counts all the same */
-	assert_int_equal(vv_progress_done(costs, st, "a/s2", 5040, m, &err), MPF_OK);
-	assert_int_equal(vv_progress_done(costs, st, "a/s1", 5050, m, &err), MPF_OK);
+	assert_int_equal(vv_progress_done(costs, st, "a/s2", 5040, 1, m, &err), MPF_OK);
+	assert_int_equal(vv_progress_done(costs, st, "a/s1", 5050, 1, m, &err), MPF_OK);
 	fclose(m);
 	assert_string_equal(
 		buf, "verify: 2 solver runs to do, 400 particle-steps\n"
@@ -162,9 +162,15 @@ static void test_progress_done(void **state)
 	assert_int_equal(vv_progress_read(st, &p, &err), MPF_OK);
 	assert_int_equal(p.ndone, 3);
 	assert_true(p.done == 600);
+	/* a state without the actual column or case rows (written before they were): the
+	   planned costs, as then */
+	const char *old = tmp_write("old.csv",
+				    "event,time,runs,particle_steps,run\nstart,100,2,300,\ndone,110,,100,a/s1\n");
+	assert_int_equal(vv_progress_read(old, &p, &err), MPF_OK);
+	assert_true(p.done == 100 && p.total == 300);
 	/* a run the plan does not have, a state without a start */
 	FILE *null = fopen("/dev/null", "w");
-	assert_int_equal(vv_progress_done(costs, st, "c/s1", 5060, null, &err), MPF_EINPUT);
+	assert_int_equal(vv_progress_done(costs, st, "c/s1", 5060, 1, null, &err), MPF_EINPUT);
 	assert_true(strstr(err.msg, "no run c/s1") != NULL);
 	const char *bad = tmp_write("bad.csv", "event,time,runs,particle_steps,run\ndone,1,,5,a/s1\n");
 	err = (struct mpf_error){ 0 };
@@ -190,6 +196,41 @@ static void run_json(const char *dir, long fluid, long steps, const char *wall)
 }
 
 /* Rows by particle-steps as shown (3 digits), equal ones the later name first. */
+/* A case whose finished run took five times its planned particle-steps (an adaptive end
+   planned at its shortest): its run still to come is expected to take five times too, the
+   other case's as planned. r/s1 done at 5050 with 10 x 50 = 500 against 100 planned, in
+   40 s: done 500, left 5 x 100 + 50 = 550, 500 / 1050 = 48%; the rest at r/s1's 40 / 500 s
+   per particle-step, 44 s on one job, 22 s on two (not 50 s x 550 / 500 = 55 s, the pace
+   so far, which counts none of the runs still going). */
+static void test_progress_rate(void **state)
+{
+	(void)state;
+	char text[1024];
+	snprintf(text, sizeof text, "run,target,stamp,particle_steps\nr/s1,%s,%s,100\nr/s2,%s,%s,100\nq/s1,%s,%s,50\n",
+		 path_of("r1.json"), path_of("r1.cmd"), path_of("r2.json"), path_of("r2.cmd"), path_of("q1.json"),
+		 path_of("q1.cmd"));
+	char costs[256], st[256];
+	snprintf(costs, sizeof costs, "%s", tmp_write("rate.csv", text));
+	snprintf(st, sizeof st, "%s", path_of("rate_state.csv"));
+	struct mpf_error err = { 0 };
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	assert_int_equal(vv_progress_start(costs, st, NULL, 0, 5000, m, &err), MPF_OK);
+	tmp_write("r1.json", "{\"status\": \"ok\", \"fluid\": 10, \"steps\": 50, \"wall_s\": 40}");
+	assert_int_equal(vv_progress_done(costs, st, "r/s1", 5050, 2, m, &err), MPF_OK);
+	fclose(m);
+	assert_string_equal(
+		buf, "verify: 3 solver runs to do, 250 particle-steps\n"
+		     "verify: 1 of 3 runs done, 48% of the particle-steps, 50 s spent, about 22 s left (r/s1)\n");
+	free(buf);
+	struct vv_progress p;
+	assert_int_equal(vv_progress_read(st, &p, &err), MPF_OK);
+	assert_true(p.done == 500 && p.total == 1050 && p.timed_wall == 40 && p.timed_steps == 500);
+	p.jobs = 1;
+	line_is(&p, 5050, "verify: 1 of 3 runs done, 48% of the particle-steps, 50 s spent, about 44 s left (x/s1)\n");
+}
+
 static void test_cost_table(void **state)
 {
 	(void)state;
@@ -257,6 +298,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_progress_start, tmp_setup, tmp_teardown),
 		cmocka_unit_test(test_progress_line),
 		cmocka_unit_test_setup_teardown(test_progress_done, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_progress_rate, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_cost_table, tmp_setup, tmp_teardown),
 		cmocka_unit_test_setup_teardown(test_field, tmp_setup, tmp_teardown),
 	};

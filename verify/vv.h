@@ -112,17 +112,27 @@ int vv_plan_costs_write(const char *path, const char *subset, const struct vv_pl
 			struct mpf_error *err);
 /* What the state file says: the start's time, pending runs and their particle-steps,
    the runs done since and their particle-steps. */
+/* the cases a progress count keeps apart */
+#define VV_PROGRESS_CASES 32
+/* total: the particle-steps expected in all (those done, and the rest at each case's rate
+   so far, verify/vv_progress.c); done: those the finished runs took; timed_steps and
+   timed_wall: the particle-steps and wall time of the finished runs whose run.json gives
+   both; jobs: the runs make runs at once */
 struct vv_progress {
 	long t0, runs, ndone;
-	double total, done;
+	double total, done, timed_steps, timed_wall;
+	int jobs;
 };
 /* start: the pending runs of the plan costs that make's goals count (verify-<case>:
    that case's runs only) into a new state file; "verify: N solver runs to do, ..."
    when there are any. */
 int vv_progress_start(const char *costs, const char *state, char *const *goals, int ngoals, long now, FILE *out,
 		      struct mpf_error *err);
-/* done: run's cost from the plan appended to the state, then its progress line. */
-int vv_progress_done(const char *costs, const char *state, const char *run, long now, FILE *out, struct mpf_error *err);
+/* done: run's cost from the plan and what its run.json says it took (particle-steps,
+   wall time) appended to the state, then its progress line; jobs: the runs make runs at
+   once (vv progress done reads -jN from MAKEFLAGS). */
+int vv_progress_done(const char *costs, const char *state, const char *run, long now, int jobs, FILE *out,
+		     struct mpf_error *err);
 int vv_progress_read(const char *state, struct vv_progress *p, struct mpf_error *err);
 /* "verify: K of N runs done, P% of the particle-steps, S s spent, about L s left (run)" */
 void vv_progress_line(const struct vv_progress *p, long now, const char *run, FILE *out);
