@@ -170,9 +170,8 @@ REPORT_OBJ := $(patsubst %.c,$(B)/%.o,$(wildcard report/*.c))
 $(B)/report-values: $(REPORT_OBJ) $(B)/libverify.a $(B)/libdata.a $(B)/libsolver.a
 	$(CC) $(BUILD_LDFLAGS) -o $@ $^ $(BUILD_LIBS) $(DATA_LIBS)
 # The figures' steps: the methods study's analysis where the study has run (a failure
-# is said in the report), the report's values and figure data, the figures
-FIGURE_STEPS = { [ ! -f $(O)/study/methods.csv ] || $(B)/vv study $(O)/study || :; } && \
-	$(B)/report-values --out $(O) && sh figures/figures.sh $(B) $(O)
+# is said in the report), the report's values and figure data, the figures: figures/prepare.sh
+FIGURE_STEPS = sh figures/prepare.sh $(B) $(O)
 .PHONY: figures
 figures: $(B)/report-values $(B)/render $(B)/vv
 	@$(FIGURE_STEPS)

@@ -220,7 +220,7 @@ EOF
 
 build() { # build OUT: values, figures and report, as make report does; the output in OUT.log
 	{
-		"$B/report-values" --out "$1" && sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"
+		sh "$src/figures/prepare.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"
 	} > "$1.log" 2>&1
 }
 

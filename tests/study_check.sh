@@ -37,11 +37,8 @@ has() { # has TEXT STRING...
 }
 # shellcheck disable=SC2317
 lacks() { ! has "$1" "$2" > /dev/null; }
-# the study's analysis where the study has run, as make figures does (it may fail: the
-# report then says why)
-analyse() { [ ! -f "$1/study/methods.csv" ] || "$B/vv" study "$1/study" || :; }
-build() { # build OUT: values, figures and report, as make report does
-	{ analyse "$1"; "$B/report-values" --out "$1" && sh "$src/figures/figures.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"; } > "$1.log" 2>&1
+build() { # build OUT: the study's analysis, values, figures and report, as make report does
+	{ sh "$src/figures/prepare.sh" "$B" "$1" && sh "$src/report/build.sh" "$B" "$1"; } > "$1.log" 2>&1
 }
 # section TEXT TITLE NEXT: the text of the report from TITLE up to NEXT
 section() {
