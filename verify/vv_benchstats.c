@@ -115,6 +115,16 @@ static int scale(const char *path)
 	return 0;
 }
 
+/* a case file through the solver's parser; its error said on stderr */
+static int read_case(const char *path, struct data_case *dc)
+{
+	struct mpf_error err = { 0 };
+	if (!data_case_read(path, dc, &err))
+		return 0;
+	fprintf(stderr, "vv stats: %s\n", err.msg);
+	return 1;
+}
+
 int vv_stats_main(int argc, char **argv)
 {
 	static double a[MAXV], b[MAXV];
@@ -147,13 +157,10 @@ int vv_stats_main(int argc, char **argv)
 		printf("%.10g\n", vv_median(a, na));
 		return 0;
 	}
+	struct data_case dc;
 	if (!strcmp(w, "radius") && argc == 5) {
-		struct data_case dc;
-		struct mpf_error err = { 0 };
-		if (data_case_read(argv[3], &dc, &err)) {
-			fprintf(stderr, "vv stats: %s\n", err.msg);
+		if (read_case(argv[3], &dc))
 			return 2;
-		}
 		double n = atof(argv[4]), l0 = dc.c.l0;
 		if (!(n > 0) || !(l0 > 0)) {
 			fprintf(stderr, "vv stats radius: N = '%s' and the case's l0 = %g must be positive\n", argv[4],
@@ -164,12 +171,8 @@ int vv_stats_main(int argc, char **argv)
 		return 0;
 	}
 	if (!strcmp(w, "t-end") && argc == 5) {
-		struct data_case dc;
-		struct mpf_error err = { 0 };
-		if (data_case_read(argv[3], &dc, &err)) {
-			fprintf(stderr, "vv stats: %s\n", err.msg);
+		if (read_case(argv[3], &dc))
 			return 2;
-		}
 		char *end;
 		long steps = strtol(argv[4], &end, 10);
 		if (*end || steps < 1) {
