@@ -375,7 +375,7 @@ clean:
 #:   make -j2 gate-ci      the CI subset (16 runs), judged against reference/gate.ini, with
 #:                         out/results.json and out/report.pdf: about 12 min (.ci/run: 15 min)
 #:   make -j2 verify       the full benchmarks (25 runs), judged, out/results.json, out/report.pdf:
-#:                         about 75 min
+#:                         71 to 75 min
 #:   make redraws          the gate's power and false alarms: the CI subset with a changed by 5% either
 #:                         way and with four harmless rebuilds (verify/redraws.sh): about 80 min
 #:   make verify-CASE      one benchmark's runs, judged into out/results-CASE.json; CASE is
