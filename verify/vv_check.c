@@ -375,14 +375,15 @@ static void galilean_check(const struct vv_case *vc, const struct vv_run *runs, 
 	   order 1e-9 l0 (perturb); parting means x radii more than 1e-6 R apart. A force
 	   that depends on the frame parts the copy at once; a translation that changes the
 	   trajectory by less than that perturbation passes. The sigma difference stays in
-	   the detail. */
-	vv_check_add(
-		ck, nm, vv_galilean_value(dt, d2), 0, 1.0, 1,
-		"t_part(realisation 2) / t_part(%s): the x radii part from s1's by 1e-6 R at t = %g (%s) "
-		"and t = %g (realisation 2, displaced by order 1e-9 l0 at the start); sigma %.5g (%s) vs %.5g (s1), %.2g%% apart "
-		"(realisation spread %.2g%%)",
-		vc->galilean, dt, vc->galilean, d2, st, vc->galilean, s1, 100 * fabs(st - s1) / s1,
-		100 * b->sigma_spread / b->sigma);
+	   the detail when the copy runs through the fit window. */
+	char sig[160] = "";
+	if (isfinite(st)) /* a copy run through the fit window */
+		snprintf(sig, sizeof sig, "; sigma %.5g (%s) vs %.5g (s1), %.2g%% apart (realisation spread %.2g%%)",
+			 st, vc->galilean, s1, 100 * fabs(st - s1) / s1, 100 * b->sigma_spread / b->sigma);
+	vv_check_add(ck, nm, vv_galilean_value(dt, d2), 0, 1.0, 1,
+		     "t_part(realisation 2) / t_part(%s): the x radii part from s1's by 1e-6 R at t = %g (%s) "
+		     "and t = %g (realisation 2, displaced by order 1e-9 l0 at the start)%s",
+		     vc->galilean, dt, vc->galilean, d2, sig);
 }
 
 /* The surface energy per particle of a final state: the share within r_es of the

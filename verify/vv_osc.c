@@ -81,6 +81,12 @@ int vv_judge_oscillation(const struct vv_case *vc, struct vv_run *runs, int nrun
 		if ((st = vv_series_cols(r, &s, names, col, 4, err)))
 			return st;
 		double Rr = sqrt(r->fluid * c->l0 * c->l0 / M_PI);
+		/* an extra run that ends before the fit window does (the Galilean copy, which
+		   runs only until its check can part it from s1) has no sigma */
+		if (r->extra && (!s.n || col[0][s.n - 1] < vc->fit_t1 - 1e-9)) {
+			data_series_free(&s);
+			continue;
+		}
 		struct osc o, oe;
 		osc_fit(col[0], col[1], s.n, vc->fit_t0, vc->fit_t1, inertia, Rr, &o);
 		osc_fit(col[0], col[2], s.n, vc->fit_t0, vc->fit_t1, inertia, Rr, &oe);
