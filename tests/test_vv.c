@@ -1246,6 +1246,28 @@ static void test_coverage_files(void **state)
 		free((char *)p[g]);
 }
 
+/* A run is complete when it reached its own t_end: a variant's t_end= among its settings
+   (the last of them, as the solver takes it) in place of the subset's. */
+static void test_run_t_end(void **state)
+{
+	(void)state;
+	mk("copy");
+	tmp_write("copy/run.json", "{\"status\": \"ok\", \"t\": 1.5, \"steps\": 1500, \"fluid\": 10}");
+	struct vv_run r;
+	memset(&r, 0, sizeof r);
+	snprintf(r.dir, sizeof r.dir, "%s/copy", tmp_dir());
+	struct mpf_error err = { 0 };
+	assert_int_equal(vv_run_read(&r, 5, &err), MPF_OK);
+	assert_true(r.found && !r.ok); /* the subset's t_end, 5: not reached */
+	snprintf(r.sets[r.nsets++], sizeof r.sets[0], "t_end=2.5");
+	snprintf(r.sets[r.nsets++], sizeof r.sets[0], "t_end=1.5");
+	assert_int_equal(vv_run_read(&r, 5, &err), MPF_OK);
+	assert_true(r.ok);
+	r.nsets = 1; /* t_end=2.5 alone: not reached */
+	assert_int_equal(vv_run_read(&r, 5, &err), MPF_OK);
+	assert_true(!r.ok);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -1270,6 +1292,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_film_states, tmp_setup, tmp_teardown),
 		cmocka_unit_test(test_coverage),
 		cmocka_unit_test_setup_teardown(test_coverage_files, tmp_setup, tmp_teardown),
+		cmocka_unit_test_setup_teardown(test_run_t_end, tmp_setup, tmp_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

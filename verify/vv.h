@@ -153,7 +153,8 @@ int vv_field_main(int argc, char **argv);
 int vv_progress_main(int argc, char **argv);
 
 /* --- run folders (vv_io.c); the files themselves are read by data/ (data.h) --- */
-/* run.json into r (found, ok: status ok and t reached t_end); an error names the file */
+/* run.json into r (found, ok: status ok and t reached t_end, or the t_end of the run's own
+   settings, a variant's); an error names the file */
 int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err);
 /* mkdir -p; 0 or -1 with errno */
 int vv_mkdirs(const char *path);

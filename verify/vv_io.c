@@ -22,6 +22,15 @@ int vv_mkdirs(const char *path)
 /* --- run.json (data_run_read) and what the judge makes of it --- */
 int vv_run_read(struct vv_run *r, double t_end, struct mpf_error *err)
 {
+	/* the run's own t_end where its settings give one (a variant's t_end=, the last
+	   of them as the solver takes it) */
+	for (int k = 0; k < r->nsets; k++)
+		if (!strncmp(r->sets[k], "t_end=", 6)) {
+			char *end;
+			double v = strtod(r->sets[k] + 6, &end);
+			if (end != r->sets[k] + 6 && !*end && v > 0)
+				t_end = v;
+		}
 	char path[700];
 	snprintf(path, sizeof path, "%s/run.json", r->dir);
 	r->found = r->ok = 0;
