@@ -110,6 +110,28 @@ static int wanted(const char *run, char *const *goals, int ngoals)
 	return !only;
 }
 
+/* What a case's runs planned and took: pending at the start (runs, particle-steps), and
+   finished since. */
+struct case_count {
+	char name[64];
+	long runs;
+	double pending, planned_done, actual_done;
+};
+
+/* The count of a case, added when new; NULL when VV_PROGRESS_CASES are counted already. */
+static struct case_count *case_count_of(struct case_count *cc, int *n, const char *name)
+{
+	for (int k = 0; k < *n; k++)
+		if (!strcmp(cc[k].name, name))
+			return &cc[k];
+	if (*n == VV_PROGRESS_CASES)
+		return NULL;
+	struct case_count *x = &cc[(*n)++];
+	memset(x, 0, sizeof *x);
+	snprintf(x->name, sizeof x->name, "%s", name);
+	return x;
+}
+
 int vv_progress_start(const char *costs, const char *state, char *const *goals, int ngoals, long now, FILE *out,
 		      struct mpf_error *err)
 {
@@ -117,9 +139,9 @@ int vv_progress_start(const char *costs, const char *state, char *const *goals, 
 	int st = costs_read(costs, &c, err);
 	if (st)
 		return st;
-	long n = 0, ncase[VV_PROGRESS_CASES] = { 0 };
-	double total = 0, tcase[VV_PROGRESS_CASES] = { 0 };
-	char cname[VV_PROGRESS_CASES][64];
+	long n = 0;
+	double total = 0;
+	struct case_count cc[VV_PROGRESS_CASES];
 	int nc = 0;
 	for (size_t i = 0; i < c.t.n; i++) {
 		const char *run = data_text_get(&c.t, i, c.run);
@@ -130,13 +152,9 @@ int vv_progress_start(const char *costs, const char *state, char *const *goals, 
 			total += cost;
 			char name[64];
 			case_of(run, name, sizeof name);
-			int k = 0;
-			while (k < nc && strcmp(cname[k], name))
-				k++;
-			if (k == nc && nc < VV_PROGRESS_CASES)
-				snprintf(cname[nc++], sizeof cname[0], "%s", name);
-			if (k < nc)
-				ncase[k]++, tcase[k] += cost;
+			struct case_count *x = case_count_of(cc, &nc, name);
+			if (x)
+				x->runs++, x->pending += cost;
 		}
 	}
 	data_text_free(&c.t);
@@ -148,7 +166,7 @@ int vv_progress_start(const char *costs, const char *state, char *const *goals, 
 		"start,%ld,%ld,%.17g,,,\n",
 		costs, state_header, now, n, total);
 	for (int k = 0; k < nc; k++)
-		fprintf(o.f, "case,%ld,%ld,%.17g,%s,,\n", now, ncase[k], tcase[k], cname[k]);
+		fprintf(o.f, "case,%ld,%ld,%.17g,%s,,\n", now, cc[k].runs, cc[k].pending, cc[k].name);
 	if ((st = output_commit(&o, err)))
 		return st;
 	if (n > 0)
@@ -175,25 +193,6 @@ void vv_progress_line(const struct vv_progress *p, long now, const char *run, FI
 		done = p->total;
 	fprintf(out, "verify: %ld of %ld runs done, %.0f%% of the particle-steps, %ld s spent, about %ld s left (%s)\n",
 		p->ndone, p->runs, p->total > 0 ? 100 * done / p->total : 100, spent, (long)left, run);
-}
-
-/* What a case's runs planned and took: pending at the start, and finished since. */
-struct case_count {
-	char name[64];
-	double pending, planned_done, actual_done;
-};
-
-static struct case_count *case_count_of(struct case_count *cc, int *n, const char *name)
-{
-	for (int k = 0; k < *n; k++)
-		if (!strcmp(cc[k].name, name))
-			return &cc[k];
-	if (*n == VV_PROGRESS_CASES)
-		return NULL;
-	struct case_count *x = &cc[(*n)++];
-	memset(x, 0, sizeof *x);
-	snprintf(x->name, sizeof x->name, "%s", name);
-	return x;
 }
 
 int vv_progress_read(const char *state, struct vv_progress *p, struct mpf_error *err)
@@ -229,13 +228,12 @@ int vv_progress_read(const char *state, struct vv_progress *p, struct mpf_error 
 			bycase = 1;
 		} else if (!strcmp(e, "done")) {
 			double planned = data_text_num(&t, i, cost),
-			       actual = act >= 0 ? data_text_num(&t, i, act) : NAN;
-			if (!(actual > 0))
-				actual = planned; /* no run.json to say: as planned */
+			       measured = act >= 0 ? data_text_num(&t, i, act) : NAN;
+			double actual = measured > 0 ? measured : planned; /* no run.json to say: as planned */
 			double w = wall >= 0 ? data_text_num(&t, i, wall) : NAN;
 			p->ndone++;
 			p->done += actual;
-			if (w > 0 && act >= 0 && data_text_num(&t, i, act) > 0)
+			if (w > 0 && measured > 0)
 				p->timed_steps += actual, p->timed_wall += w;
 			planned_done += planned;
 			struct case_count *x = case_count_of(cc, &nc, name);
