@@ -52,12 +52,12 @@ struct mrow {
 	const char *err_text; /* sigma_err as written when not recomputed */
 };
 
-/* sums over a group: value, square, error square, count; and for the films' groups the
-   values themselves, which vv_combine takes */
+/* a group: for the realisations' scatter the sums of its values and squares, for the films
+   the values and their errors themselves (vv_combine takes them), and the count */
 #define ACC_VALUES 64
 struct acc {
 	char key[256];
-	double s, q, e;
+	double s, q;
 	int n;
 	double v[ACC_VALUES], ve[ACC_VALUES];
 };
@@ -104,7 +104,7 @@ static int acc_keep(struct acc *x, double v, double e)
 		return 0;
 	x->v[x->n] = v;
 	x->ve[x->n] = e;
-	x->s += v, x->q += v * v, x->e += e * e, x->n++;
+	x->n++;
 	return 1;
 }
 
@@ -406,4 +406,42 @@ done:
 	if (g.gl_pathc)
 		globfree(&g);
 	return st;
+}
+
+/* vv methods OUT [--starts N | --no-theory] [--table1 FILE] (vv --help) */
+int vv_methods_main(int argc, char **argv)
+{
+	int starts = 6;
+	const char *dir = NULL, *table1 = "reference/table1.ini";
+	for (int i = 2; i < argc; i++)
+		if (!strcmp(argv[i], "--no-theory"))
+			starts = 0;
+		else if (!strcmp(argv[i], "--table1") && i + 1 < argc)
+			table1 = argv[++i];
+		else if (!strcmp(argv[i], "--starts") && i + 1 < argc) {
+			char *end;
+			long v = strtol(argv[++i], &end, 10);
+			if (*end || v < 2 || v > 64) {
+				fprintf(stderr, "vv methods: --starts '%s': expected 2 to 64\n", argv[i]);
+				return 2;
+			}
+			starts = (int)v;
+		} else if (argv[i][0] != '-' && !dir)
+			dir = argv[i];
+		else {
+			fprintf(stderr, "vv methods: bad option '%s' (see vv --help)\n", argv[i]);
+			return 2;
+		}
+	if (!dir) {
+		fprintf(stderr, "vv methods: which folder? (vv methods OUT)\n");
+		return 2;
+	}
+	size_t rows = 0;
+	struct mpf_error err = { 0 };
+	if (vv_methods_collect(dir, table1, starts, &rows, &err)) {
+		fprintf(stderr, "%s\n", err.msg);
+		return 2;
+	}
+	fprintf(stderr, "methods: %s/methods.csv (%zu rows)\n", dir, rows);
+	return 0;
 }
