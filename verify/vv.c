@@ -321,41 +321,8 @@ int main(int argc, char **argv)
 		return vv_adopt_main(argc, argv);
 	if (!strcmp(argv[1], "settling") || !strcmp(argv[1], "protocol"))
 		return vv_settling_main(argc, argv);
-	if (!strcmp(argv[1], "methods")) {
-		int starts = 6;
-		const char *dir = NULL, *table1 = "reference/table1.ini";
-		for (int i = 2; i < argc; i++)
-			if (!strcmp(argv[i], "--no-theory"))
-				starts = 0;
-			else if (!strcmp(argv[i], "--table1") && i + 1 < argc)
-				table1 = argv[++i];
-			else if (!strcmp(argv[i], "--starts") && i + 1 < argc) {
-				char *end;
-				long v = strtol(argv[++i], &end, 10);
-				if (*end || v < 2 || v > 64) {
-					fprintf(stderr, "vv methods: --starts '%s': expected 2 to 64\n", argv[i]);
-					return 2;
-				}
-				starts = (int)v;
-			} else if (argv[i][0] != '-' && !dir)
-				dir = argv[i];
-			else {
-				fprintf(stderr, "vv methods: bad option '%s' (see vv --help)\n", argv[i]);
-				return 2;
-			}
-		if (!dir) {
-			fprintf(stderr, "vv methods: which folder? (vv methods OUT)\n");
-			return 2;
-		}
-		size_t rows = 0;
-		struct mpf_error err = { 0 };
-		if (vv_methods_collect(dir, table1, starts, &rows, &err)) {
-			fprintf(stderr, "%s\n", err.msg);
-			return 2;
-		}
-		fprintf(stderr, "methods: %s/methods.csv (%zu rows)\n", dir, rows);
-		return 0;
-	}
+	if (!strcmp(argv[1], "methods"))
+		return vv_methods_main(argc, argv);
 	if (!strcmp(argv[1], "progress"))
 		return vv_progress_main(argc, argv);
 	if (!strcmp(argv[1], "cost"))

@@ -467,6 +467,8 @@ extern const char vv_methods_header[];
    if none */
 int vv_methods_row_column(const char *name);
 int vv_methods_collect(const char *out, const char *table1, int starts, size_t *nrows, struct mpf_error *err);
+/* the command vv methods (vv --help); its exit status */
+int vv_methods_main(int argc, char **argv);
 int vv_row(const char *dir, const struct vv_row_opts *o, FILE *out, struct mpf_error *err);
 
 /* --- the reproduction study's rows and the adoption rule (vv_adopt.c) --- */
